@@ -1,0 +1,44 @@
+/* ----------------------------------------------------------------------
+   granwave: registration of all styles
+------------------------------------------------------------------------- */
+
+#include "granwave_register.h"
+
+#include "lammps.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+template <class T> void *pair_creator(void *lmp)
+{
+  return new T(static_cast<LAMMPS *>(lmp));
+}
+
+template <class T> void *styled_creator(void *lmp, int narg, char **arg)
+{
+  return new T(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+const char *const AUTHOR = "granwave developers";
+
+}    // namespace
+
+void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc regfunc)
+{
+  const char *version = static_cast<LAMMPS *>(lmp)->version;
+  lammpsplugin_t plugin;
+
+  auto add = [&](const char *style, const char *name, const char *info) {
+    plugin.version = version;
+    plugin.style = style;
+    plugin.name = name;
+    plugin.info = info;
+    plugin.author = AUTHOR;
+    plugin.handle = handle;
+    (*regfunc)(&plugin, lmp);
+  };
+
+  // styles are added here, one add() call each
+  (void)add;
+}

@@ -1,0 +1,48 @@
+# granwave test suite: GoogleTest binaries (kernels without LAMMPS, LAMMPS
+# in-process through its library API) and LAMMPS-deck tests run with the
+# launcher, serial and under mpirun.
+
+set(GRANWAVE_LMP $<TARGET_FILE:lmp_granwave>)
+set(GRANWAVE_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+# Kernel tests: header-only physics, no LAMMPS.
+function(granwave_kernel_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main Eigen3::Eigen)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+# In-process LAMMPS tests (see lammps_fixture.h): every style registered.
+add_library(granwave_testlib OBJECT lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/plugin.cpp)
+target_link_libraries(granwave_testlib PUBLIC granwave_styles LAMMPS::lammps GTest::gtest
+                      ${CMAKE_DL_LIBS})
+
+function(granwave_lammps_test name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:granwave_styles>)
+  target_link_libraries(${name} PRIVATE granwave_testlib)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+# The same binary on two MPI ranks.
+function(granwave_lammps_test_np2 name)
+  add_test(NAME ${name}_np2 COMMAND ${GRANWAVE_MPIRUN} -np 2 $<TARGET_FILE:${name}>)
+  set_tests_properties(${name}_np2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       PROCESSORS 2)
+endfunction()
+
+# Bad input: the deck must stop with an "ERROR:" line matching REGEX and a
+# non-zero exit, and must not crash (tests/expect_error.sh checks all three).
+function(granwave_error_test name deck regex)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${regex}" ${GRANWAVE_LMP}
+                   -in ${deck} ${ARGN})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+endfunction()
+
+file(GLOB GRANWAVE_TEST_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(module ${GRANWAVE_TEST_MODULES})
+  include(${module})
+endforeach()

@@ -1,0 +1,9 @@
+# lmp_granwave accepts lmp's flags and reproduces lmp on a stock deck.
+add_test(NAME launcher_matches_lmp
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_launcher.py ${GRANWAVE_LMP}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp)
+add_test(NAME launcher_matches_lmp_np2
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_launcher.py ${GRANWAVE_LMP}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp ${GRANWAVE_MPIRUN} -np 2)
+set_tests_properties(launcher_matches_lmp_np2 PROPERTIES PROCESSORS 2)
+granwave_error_test(launcher_plugin_missing_file plugin_missing.lmp "Open of plugin file")
