@@ -4,6 +4,8 @@
 
 #include "granwave_register.h"
 
+#include "fix_wall_drive.h"
+
 #include "lammps.h"
 
 using namespace LAMMPS_NS;
@@ -39,6 +41,6 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
     (*regfunc)(&plugin, lmp);
   };
 
-  // styles are added here, one add() call each
-  (void)add;
+  plugin.creator.v2 = &styled_creator<FixWallDrive>;
+  add("fix", "wall/drive", "granwave prescribed step or sine motion of a wall group");
 }

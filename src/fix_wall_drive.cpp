@@ -1,0 +1,268 @@
+/* ----------------------------------------------------------------------
+   granwave: fix wall/drive
+------------------------------------------------------------------------- */
+
+#include "fix_wall_drive.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using granwave::DriveShape;
+
+/* ---------------------------------------------------------------------- */
+
+FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), omega(0.0), xorigin(nullptr)
+{
+  if (narg < 6) error->all(FLERR, "Illegal fix wall/drive command: expected DIM step A or DIM sine A FREQ");
+
+  if (strcmp(arg[3], "x") == 0) dim = 0;
+  else if (strcmp(arg[3], "y") == 0) dim = 1;
+  else if (strcmp(arg[3], "z") == 0) dim = 2;
+  else error->all(FLERR, "Illegal fix wall/drive command: unknown dimension {}", arg[3]);
+  if (dim == 2 && domain->dimension == 2)
+    error->all(FLERR, "Fix wall/drive cannot drive z in a 2d simulation");
+  if (domain->periodicity[dim])
+    error->all(FLERR, "Fix wall/drive requires a non-periodic boundary in the driven dimension");
+
+  int iarg;
+  if (strcmp(arg[4], "step") == 0) {
+    shape = DriveShape::STEP;
+    amplitude = utils::numeric(FLERR, arg[5], false, lmp);
+    iarg = 6;
+  } else if (strcmp(arg[4], "sine") == 0) {
+    if (narg < 7) error->all(FLERR, "Illegal fix wall/drive command: sine needs A and FREQ");
+    shape = DriveShape::SINE;
+    amplitude = utils::numeric(FLERR, arg[5], false, lmp);
+    const double freq = utils::numeric(FLERR, arg[6], false, lmp);
+    if (freq <= 0.0) error->all(FLERR, "Fix wall/drive frequency must be > 0");
+    omega = 2.0 * M_PI * freq;
+    iarg = 7;
+  } else {
+    error->all(FLERR, "Illegal fix wall/drive command: unknown drive {}", arg[4]);
+  }
+
+  // the drive's clock: t = 0 when the fix is defined, unless delayed by start
+  clock = 0.0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "start") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal fix wall/drive command: start needs a value");
+      clock = -utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Illegal fix wall/drive command: unknown keyword {}", arg[iarg]);
+    }
+  }
+
+  clock_step = update->ntimestep;
+  clock_dt = update->dt;
+
+  // the drive's time and the per-atom origins are state: keep them in restarts
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  time_depend = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+
+  FixWallDrive::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+
+  double **x = atom->x;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) xorigin[i] = (mask[i] & groupbit) ? x[i][dim] : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixWallDrive::~FixWallDrive()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(xorigin);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixWallDrive::setmask()
+{
+  int mask = 0;
+  mask |= PRE_EXCHANGE;
+  mask |= POST_INTEGRATE;
+  mask |= END_OF_STEP;
+  return mask;
+}
+
+/* ----------------------------------------------------------------------
+   The drive keeps its own clock instead of update->atime: this LAMMPS
+   version neither stores atime in restart files nor keeps it through the
+   first run after read_restart. The clock is re-anchored whenever the
+   timestep size may have changed (at every run's init, and reset_dt).
+------------------------------------------------------------------------- */
+
+void FixWallDrive::init()
+{
+  sync_clock();
+}
+
+void FixWallDrive::reset_dt()
+{
+  sync_clock();
+}
+
+void FixWallDrive::sync_clock()
+{
+  clock = drive_time();
+  clock_step = update->ntimestep;
+  clock_dt = update->dt;
+}
+
+double FixWallDrive::drive_time() const
+{
+  return clock + (update->ntimestep - clock_step) * clock_dt;
+}
+
+/* ----------------------------------------------------------------------
+   set the driven component to x0 + u(t), its velocity to u'(t)
+------------------------------------------------------------------------- */
+
+void FixWallDrive::impose(double t)
+{
+  const granwave::DriveState s = granwave::drive_state(shape, amplitude, omega, t);
+  double **x = atom->x;
+  double **v = atom->v;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) {
+      x[i][dim] = xorigin[i] + s.d[0];
+      v[i][dim] = s.d[1];
+    }
+}
+
+/* ----------------------------------------------------------------------
+   before the set-up neighbor build, so forces of step 0 see the wall at
+   u(t): a step is in place from the start of the run
+------------------------------------------------------------------------- */
+
+void FixWallDrive::setup_pre_exchange()
+{
+  impose(drive_time());
+}
+
+/* ----------------------------------------------------------------------
+   after every integrator's position update and before forces; again at
+   the end of the step, after every final_integrate, so the drive wins
+   over whatever integrates the same atoms, whatever the fix order
+------------------------------------------------------------------------- */
+
+void FixWallDrive::post_integrate()
+{
+  impose(drive_time());
+}
+
+void FixWallDrive::end_of_step()
+{
+  impose(drive_time());
+}
+
+/* ----------------------------------------------------------------------
+   u, u', u'' of the drive at the current time
+------------------------------------------------------------------------- */
+
+double FixWallDrive::compute_vector(int n)
+{
+  return granwave::drive_state(shape, amplitude, omega, drive_time()).d[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallDrive::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const double list[1] = {drive_time()};
+    const int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 1, fp);
+  }
+}
+
+void FixWallDrive::restart(char *buf)
+{
+  clock = reinterpret_cast<double *>(buf)[0];
+  clock_step = update->ntimestep;
+  clock_dt = update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallDrive::grow_arrays(int nmax)
+{
+  memory->grow(xorigin, nmax, "wall/drive:xorigin");
+}
+
+void FixWallDrive::copy_arrays(int i, int j, int /*delflag*/)
+{
+  xorigin[j] = xorigin[i];
+}
+
+void FixWallDrive::set_arrays(int i)
+{
+  xorigin[i] = atom->x[i][dim];
+}
+
+int FixWallDrive::pack_exchange(int i, double *buf)
+{
+  buf[0] = xorigin[i];
+  return 1;
+}
+
+int FixWallDrive::unpack_exchange(int nlocal, double *buf)
+{
+  xorigin[nlocal] = buf[0];
+  return 1;
+}
+
+int FixWallDrive::pack_restart(int i, double *buf)
+{
+  // buf[0] is the count of values this fix stores, as LAMMPS expects
+  buf[0] = 2;
+  buf[1] = xorigin[i];
+  return 2;
+}
+
+void FixWallDrive::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  xorigin[nlocal] = extra[nlocal][m + 1];
+}
+
+int FixWallDrive::size_restart(int /*nlocal*/)
+{
+  return 2;
+}
+
+int FixWallDrive::maxsize_restart()
+{
+  return 2;
+}
+
+double FixWallDrive::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * sizeof(double);
+}

@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: fix wall/drive, prescribed step or sine motion of one
+   component of a wall group (S. Melin, PRE 49, 2353 (1994): the left wall
+   is the source of the pulse and of the 100 Hz drive).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_WALL_DRIVE_H
+#define LMP_FIX_WALL_DRIVE_H
+
+#include "fix.h"
+#include "wall_drive_kernel.h"
+
+namespace LAMMPS_NS {
+
+class FixWallDrive : public Fix {
+ public:
+  FixWallDrive(class LAMMPS *, int, char **);
+  ~FixWallDrive() override;
+  int setmask() override;
+  void init() override;
+  void reset_dt() override;
+  void setup_pre_exchange() override;
+  void post_integrate() override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
+ private:
+  int dim;                        // driven component: 0, 1, 2
+  granwave::DriveShape shape;
+  double amplitude, omega;        // A and 2 pi f (omega unused for step)
+  double clock;                   // drive time t at step clock_step
+  bigint clock_step;
+  double clock_dt;                // timestep size since clock_step
+  double *xorigin;                // per-atom reference position x0 of component dim
+
+  void sync_clock();
+  double drive_time() const;
+  void impose(double t);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
