@@ -38,7 +38,7 @@ endfunction()
 function(granwave_error_test name deck regex)
   add_test(NAME ${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${regex}" ${GRANWAVE_LMP}
-                   -in ${deck} ${ARGN})
+                   -in ${deck} -log none ${ARGN})
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/decks)
 endfunction()
 
