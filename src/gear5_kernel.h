@@ -1,0 +1,77 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: fifth-order (six-value) Gear predictor-corrector for one
+   component of a second-order ODE x'' = a(x, x', t).
+
+   The state is x, v = x' and the four higher derivatives
+   d[0] = x'', d[1] = x''', d[2] = x'''', d[3] = x^(5), all UNSCALED.
+   Allen & Tildesley's scaled values r_k = dt^k/k! x^(k) underflow into
+   denormal numbers with SI units and dt ~ 1e-7 s (a kernel ran 7x slower);
+   here the dt factors live in the coefficients instead, computed once per
+   time step size. The predictor is the Taylor (Pascal) step in Horner form;
+   the corrector adds c_k k!/dt^k * (dt^2/2)(a_new - a_pred) to x^(k) with
+   Gear's c = (c0, 251/360, 1, 11/18, 1/6, 1/60).
+------------------------------------------------------------------------- */
+
+#ifndef GRANWAVE_GEAR5_KERNEL_H
+#define GRANWAVE_GEAR5_KERNEL_H
+
+namespace granwave {
+
+// Gear's c0 for the six-value method: 3/20 (default, see doc/fix_gear5.rst
+// for the measured orders) and 3/16 (the value often quoted for
+// velocity-dependent forces).
+constexpr double GEAR5_C0_3_20 = 3.0 / 20.0;
+constexpr double GEAR5_C0_3_16 = 3.0 / 16.0;
+
+// Number of stored higher derivatives per component (x'' .. x^(5)).
+constexpr int GEAR5_NDERIV = 4;
+
+struct Gear5Coeffs {
+  double dt;                  // predictor Horner factors: dt, dt/2 .. dt/5
+  double h2, h3, h4, h5;
+  double k0, k1, k3, k4, k5;  // corrector gains on (a_new - a_pred)
+};
+
+inline Gear5Coeffs gear5_coeffs(double dt, double c0)
+{
+  Gear5Coeffs c;
+  c.dt = dt;
+  c.h2 = dt / 2.0;
+  c.h3 = dt / 3.0;
+  c.h4 = dt / 4.0;
+  c.h5 = dt / 5.0;
+  // c_k k! / (2 dt^(k-2)) for k = 0, 1, 3, 4, 5 (c_2 k!/2 = 1: a = a_new)
+  c.k0 = c0 * dt * dt / 2.0;
+  c.k1 = (251.0 / 360.0) * dt / 2.0;
+  c.k3 = 3.0 * (11.0 / 18.0) / dt;
+  c.k4 = 12.0 * (1.0 / 6.0) / (dt * dt);
+  c.k5 = 60.0 * (1.0 / 60.0) / (dt * dt * dt);
+  return c;
+}
+
+// Taylor step of all six values; in place works because each line reads
+// only values of higher order that are still the old ones.
+inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double *d)
+{
+  x += c.dt * (v + c.h2 * (d[0] + c.h3 * (d[1] + c.h4 * (d[2] + c.h5 * d[3]))));
+  v += c.dt * (d[0] + c.h2 * (d[1] + c.h3 * (d[2] + c.h4 * d[3])));
+  d[0] += c.dt * (d[1] + c.h2 * (d[2] + c.h3 * d[3]));
+  d[1] += c.dt * (d[2] + c.h2 * d[3]);
+  d[2] += c.dt * d[3];
+}
+
+// Correction from the acceleration evaluated at the predicted state.
+inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double *d)
+{
+  const double delta = a_new - d[0];
+  x += c.k0 * delta;
+  v += c.k1 * delta;
+  d[0] = a_new;
+  d[1] += c.k3 * delta;
+  d[2] += c.k4 * delta;
+  d[3] += c.k5 * delta;
+}
+
+}    // namespace granwave
+
+#endif
