@@ -49,27 +49,33 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
   return c;
 }
 
+// The higher derivatives of one component are d[0], d[S], d[2S], d[3S]:
+// S = 1 for a plain array, S = 3 when the x, y, z components of each
+// derivative are interleaved (fix gear5's per-atom layout).
+
 // Taylor step of all six values; in place works because each line reads
 // only values of higher order that are still the old ones.
+template <int S = 1>
 inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double *d)
 {
-  x += c.dt * (v + c.h2 * (d[0] + c.h3 * (d[1] + c.h4 * (d[2] + c.h5 * d[3]))));
-  v += c.dt * (d[0] + c.h2 * (d[1] + c.h3 * (d[2] + c.h4 * d[3])));
-  d[0] += c.dt * (d[1] + c.h2 * (d[2] + c.h3 * d[3]));
-  d[1] += c.dt * (d[2] + c.h2 * d[3]);
-  d[2] += c.dt * d[3];
+  x += c.dt * (v + c.h2 * (d[0] + c.h3 * (d[S] + c.h4 * (d[2 * S] + c.h5 * d[3 * S]))));
+  v += c.dt * (d[0] + c.h2 * (d[S] + c.h3 * (d[2 * S] + c.h4 * d[3 * S])));
+  d[0] += c.dt * (d[S] + c.h2 * (d[2 * S] + c.h3 * d[3 * S]));
+  d[S] += c.dt * (d[2 * S] + c.h2 * d[3 * S]);
+  d[2 * S] += c.dt * d[3 * S];
 }
 
 // Correction from the acceleration evaluated at the predicted state.
+template <int S = 1>
 inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double *d)
 {
   const double delta = a_new - d[0];
   x += c.k0 * delta;
   v += c.k1 * delta;
   d[0] = a_new;
-  d[1] += c.k3 * delta;
-  d[2] += c.k4 * delta;
-  d[3] += c.k5 * delta;
+  d[S] += c.k3 * delta;
+  d[2 * S] += c.k4 * delta;
+  d[3 * S] += c.k5 * delta;
 }
 
 }    // namespace granwave

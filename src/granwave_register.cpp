@@ -4,6 +4,7 @@
 
 #include "granwave_register.h"
 
+#include "fix_gear5.h"
 #include "lammps.h"
 
 using namespace LAMMPS_NS;
@@ -39,6 +40,6 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
     (*regfunc)(&plugin, lmp);
   };
 
-  // styles are added here, one add() call each
-  (void)add;
+  plugin.creator.v2 = &styled_creator<FixGear5>;
+  add("fix", "gear5", "fifth-order Gear predictor-corrector with constrained components");
 }

@@ -1,0 +1,303 @@
+/* ----------------------------------------------------------------------
+   granwave: fix gear5, fifth-order (six-value) Gear predictor-corrector.
+
+   Positions and velocities live in atom->x and atom->v; the four higher
+   derivatives of every component are per-atom state of this fix that
+   migrates with the atoms, follows atom sorting and is written to restart
+   files, so a run continues exactly where it stopped.
+------------------------------------------------------------------------- */
+
+#include "fix_gear5.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), c0(granwave::GEAR5_C0_3_20), state(nullptr)
+{
+  time_integrate = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
+  maxexchange = NVALUES;
+
+  constrained_bits[0] = constrained_bits[1] = constrained_bits[2] = 0;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "constrain") == 0) {
+      if (iarg + 3 > narg)
+        error->all(FLERR, "Illegal fix gear5 command: constrain needs a group and dimensions");
+      const int jgroup = group->find(arg[iarg + 1]);
+      if (jgroup < 0)
+        error->all(FLERR, "Fix gear5 constrain group {} does not exist", arg[iarg + 1]);
+      const std::string dims = arg[iarg + 2];
+      if (dims != "x" && dims != "y" && dims != "z" && dims != "xy" && dims != "xz" &&
+          dims != "yz" && dims != "xyz")
+        error->all(FLERR, "Illegal fix gear5 constrain dimensions {}: use x, y, z, xy, xz, yz or xyz",
+                   dims);
+      if (domain->dimension == 2 && dims.find('z') != std::string::npos)
+        error->all(FLERR, "Fix gear5 cannot constrain z for a 2d simulation: z is not integrated");
+      for (int d = 0; d < 3; d++)
+        if (dims.find("xyz"[d]) != std::string::npos) constrained_bits[d] |= group->bitmask[jgroup];
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "c0") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal fix gear5 command: c0 needs a value");
+      if (strcmp(arg[iarg + 1], "3/20") == 0)
+        c0 = granwave::GEAR5_C0_3_20;
+      else if (strcmp(arg[iarg + 1], "3/16") == 0)
+        c0 = granwave::GEAR5_C0_3_16;
+      else
+        error->all(FLERR, "Illegal fix gear5 c0 {}: use 3/20 or 3/16", arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Illegal fix gear5 command: unknown keyword {}", arg[iarg]);
+  }
+
+  FixGear5::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) FixGear5::set_arrays(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixGear5::~FixGear5()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixGear5::setmask()
+{
+  int mask = 0;
+  mask |= INITIAL_INTEGRATE;
+  mask |= FINAL_INTEGRATE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::init()
+{
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix gear5 does not support run_style respa");
+  reset_dt();
+}
+
+/* ----------------------------------------------------------------------
+   the dt factors are in the coefficients, not in the stored derivatives,
+   so a new time step needs nothing else
+------------------------------------------------------------------------- */
+
+void FixGear5::reset_dt()
+{
+  coeffs = granwave::gear5_coeffs(update->dt, c0);
+}
+
+/* ----------------------------------------------------------------------
+   atoms seen for the first time start from a = f/m and zero higher
+   derivatives; the others keep their state, so a new run continues the
+   old one. Constrained components are put at rest at every run.
+------------------------------------------------------------------------- */
+
+void FixGear5::setup(int /*vflag*/)
+{
+  double **v = atom->v;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (state[i][FLAG] == 0.0) initialise(i);
+    for (int d = 0; d < domain->dimension; d++)
+      if (mask[i] & constrained_bits[d]) {
+        v[i][d] = 0.0;
+        for (int k = 0; k < NDERIV; k++) state[i][3 * k + d] = 0.0;
+      }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::initialise(int i)
+{
+  const double fm = force->ftm2v * inverse_mass(i);
+  const int *mask = atom->mask;
+  double **f = atom->f;
+  for (int d = 0; d < 3; d++) {
+    const bool moves = d < domain->dimension && !(mask[i] & constrained_bits[d]);
+    state[i][d] = moves ? fm * f[i][d] : 0.0;
+    for (int k = 1; k < NDERIV; k++) state[i][3 * k + d] = 0.0;
+  }
+  state[i][FLAG] = 1.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixGear5::inverse_mass(int i) const
+{
+  return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int dimension = domain->dimension;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    // atoms created during the run (create_attribute)
+    if (state[i][FLAG] == 0.0) initialise(i);
+    for (int d = 0; d < dimension; d++)
+      if (!(mask[i] & constrained_bits[d]))
+        granwave::gear5_predict<3>(coeffs, x[i][d], v[i][d], &state[i][d]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::final_integrate()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int dimension = domain->dimension;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double fm = force->ftm2v * inverse_mass(i);
+    for (int d = 0; d < dimension; d++)
+      if (!(mask[i] & constrained_bits[d]))
+        granwave::gear5_correct<3>(coeffs, fm * f[i][d], x[i][d], v[i][d], &state[i][d]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
+{
+  if (state[i][FLAG] == 0.0) initialise(i);
+  state[i][dim] = a;
+  state[i][3 + dim] = b;
+  state[i][6 + dim] = c;
+  state[i][9 + dim] = d;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixGear5::derivative(int i, int dim, int order) const
+{
+  return state[i][3 * (order - 2) + dim];
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixGear5::is_constrained(int i, int dim) const
+{
+  return (atom->mask[i] & constrained_bits[dim]) != 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixGear5::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * NVALUES * sizeof(double);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::grow_arrays(int nmax)
+{
+  memory->grow(state, nmax, NVALUES, "gear5:state");
+  array_atom = state;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(state[j], state[i], NVALUES * sizeof(double));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::set_arrays(int i)
+{
+  memset(state[i], 0, NVALUES * sizeof(double));
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixGear5::pack_exchange(int i, double *buf)
+{
+  memcpy(buf, state[i], NVALUES * sizeof(double));
+  return NVALUES;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixGear5::unpack_exchange(int nlocal, double *buf)
+{
+  memcpy(state[nlocal], buf, NVALUES * sizeof(double));
+  return NVALUES;
+}
+
+/* ----------------------------------------------------------------------
+   restart entry: its own length first, as every fix's entry in atom->extra
+------------------------------------------------------------------------- */
+
+int FixGear5::pack_restart(int i, double *buf)
+{
+  buf[0] = NVALUES + 1;
+  memcpy(&buf[1], state[i], NVALUES * sizeof(double));
+  return NVALUES + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  memcpy(state[nlocal], &extra[nlocal][m + 1], NVALUES * sizeof(double));
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixGear5::size_restart(int /*nlocal*/)
+{
+  return NVALUES + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixGear5::maxsize_restart()
+{
+  return NVALUES + 1;
+}

@@ -1,0 +1,66 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: fix gear5, fifth-order (six-value) Gear predictor-corrector
+   with per-group constrained components. See doc/fix_gear5.rst.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_GEAR5_H
+#define LMP_FIX_GEAR5_H
+
+#include "fix.h"
+#include "gear5_kernel.h"
+
+namespace LAMMPS_NS {
+
+class FixGear5 : public Fix {
+ public:
+  FixGear5(class LAMMPS *, int, char **);
+  ~FixGear5() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  // For fixes that prescribe motion (fix wall/drive), local atom i, dim 0..2.
+  // Overwrites the stored unscaled derivatives of one component:
+  // a = x'', b = x''', c = x'''', d = x^(5). Call from setup() or later (an
+  // atom not yet initialised is first initialised from its current force).
+  void prescribe(int i, int dim, double a, double b, double c, double d);
+  // Stored derivative x^(order) of local atom i, order 2..5.
+  double derivative(int i, int dim, int order) const;
+  // True if gear5 leaves this component of local atom i alone.
+  bool is_constrained(int i, int dim) const;
+
+ private:
+  static constexpr int NDERIV = granwave::GEAR5_NDERIV;
+  static constexpr int FLAG = 3 * NDERIV;    // column of the initialised flag
+  static constexpr int NVALUES = FLAG + 1;
+
+  double c0;
+  granwave::Gear5Coeffs coeffs;
+  int constrained_bits[3];    // OR of the group bits constraining x, y, z
+
+  // per atom: x'', x''', x'''', x^(5), each as x y z, then the flag
+  // (0 = not yet initialised). The first three columns are the per-atom
+  // output (ax, ay, az).
+  double **state;
+
+  void initialise(int i);
+  double inverse_mass(int i) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
