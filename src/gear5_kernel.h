@@ -10,6 +10,14 @@
    time step size. The predictor is the Taylor (Pascal) step in Horner form;
    the corrector adds c_k k!/dt^k * (dt^2/2)(a_new - a_pred) to x^(k) with
    Gear's c = (c0, 251/360, 1, 11/18, 1/6, 1/60).
+
+   Unscaled storage is not enough on its own: where the acceleration is
+   constant (a_x = 0 in a quiet lattice, free flight) the corrector damps
+   x''' .. x^(5) geometrically, right through the subnormal range. So the
+   corrector flushes them to 0 once their contribution to a step,
+   dt^k |x^(k)|, is below GEAR5_FLUSH: far below any meaningful length in
+   any unit system, and far enough above DBL_MIN that every product in the
+   predictor stays a normal number.
 ------------------------------------------------------------------------- */
 
 #ifndef GRANWAVE_GEAR5_KERNEL_H
@@ -26,10 +34,13 @@ constexpr double GEAR5_C0_3_16 = 3.0 / 16.0;
 // Number of stored higher derivatives per component (x'' .. x^(5)).
 constexpr int GEAR5_NDERIV = 4;
 
+constexpr double GEAR5_FLUSH = 1e-250;
+
 struct Gear5Coeffs {
   double dt;                  // predictor Horner factors: dt, dt/2 .. dt/5
   double h2, h3, h4, h5;
   double k0, k1, k3, k4, k5;  // corrector gains on (a_new - a_pred)
+  double tiny3, tiny4, tiny5; // flush-to-zero limits GEAR5_FLUSH / dt^k
 };
 
 inline Gear5Coeffs gear5_coeffs(double dt, double c0)
@@ -46,6 +57,9 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
   c.k3 = 3.0 * (11.0 / 18.0) / dt;
   c.k4 = 12.0 * (1.0 / 6.0) / (dt * dt);
   c.k5 = 60.0 * (1.0 / 60.0) / (dt * dt * dt);
+  c.tiny3 = GEAR5_FLUSH / (dt * dt * dt);
+  c.tiny4 = c.tiny3 / dt;
+  c.tiny5 = c.tiny4 / dt;
   return c;
 }
 
@@ -65,6 +79,11 @@ inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double *d)
   d[2 * S] += c.dt * d[3 * S];
 }
 
+inline double gear5_flush(double value, double tiny)
+{
+  return (value < tiny && value > -tiny) ? 0.0 : value;
+}
+
 // Correction from the acceleration evaluated at the predicted state.
 template <int S = 1>
 inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double *d)
@@ -73,9 +92,9 @@ inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double 
   x += c.k0 * delta;
   v += c.k1 * delta;
   d[0] = a_new;
-  d[S] += c.k3 * delta;
-  d[2 * S] += c.k4 * delta;
-  d[3 * S] += c.k5 * delta;
+  d[S] = gear5_flush(d[S] + c.k3 * delta, c.tiny3);
+  d[2 * S] = gear5_flush(d[2 * S] + c.k4 * delta, c.tiny4);
+  d[3 * S] = gear5_flush(d[3 * S] + c.k5 * delta, c.tiny5);
 }
 
 }    // namespace granwave

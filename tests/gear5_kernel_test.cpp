@@ -148,3 +148,28 @@ TEST(Gear5Kernel, PolynomialExactness)
     }
   }
 }
+
+// Constant acceleration with inconsistent higher derivatives (an atom whose
+// force has become constant): the corrector damps x''' .. x^(5) toward 0.
+// In SI units with dt = 1e-7 s they must never pass through subnormal
+// numbers (the slow path of the FPU); with a = 0 they reach exactly 0 (with
+// a != 0 they stop changing once a_pred rounds to a).
+TEST(Gear5Kernel, DecayingDerivativesNeverSubnormal)
+{
+  for (double a : {0.0, -9.81}) {
+    State s{1e-3, 0.0, {a, 1e3, 1e9, 1e15}};
+    const auto coeffs = granwave::gear5_coeffs(1e-7, GEAR5_C0_3_20);
+    int subnormal = 0, steps_to_zero = -1;
+    for (int n = 0; n < 20000; ++n) {
+      granwave::gear5_predict(coeffs, s.x, s.v, s.d.data());
+      granwave::gear5_correct(coeffs, a, s.x, s.v, s.d.data());
+      for (double value : {s.x, s.v, s.d[0], s.d[1], s.d[2], s.d[3]})
+        if (std::fpclassify(value) == FP_SUBNORMAL) ++subnormal;
+      if (steps_to_zero < 0 && s.d[1] == 0.0 && s.d[2] == 0.0 && s.d[3] == 0.0) steps_to_zero = n;
+    }
+    std::printf("a = %g: x''' x'''' x5 = %.3e %.3e %.3e, exactly 0 after %d steps\n", a, s.d[1],
+                s.d[2], s.d[3], steps_to_zero);
+    EXPECT_EQ(subnormal, 0);
+    if (a == 0.0) EXPECT_GE(steps_to_zero, 0);
+  }
+}
