@@ -25,7 +25,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), c0(granwave::GEAR5_C0_3_20), state(nullptr)
+    Fix(lmp, narg, arg), c0(granwave::GEAR5_C0_3_20), accel(nullptr), high(nullptr)
 {
   time_integrate = 1;
   restart_peratom = 1;
@@ -80,7 +80,8 @@ FixGear5::~FixGear5()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(state);
+  memory->destroy(accel);
+  memory->destroy(high);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -126,11 +127,11 @@ void FixGear5::setup(int /*vflag*/)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (state[i][FLAG] == 0.0) initialise(i);
+    if (high[i][FLAG] == 0.0) initialise(i);
     for (int d = 0; d < domain->dimension; d++)
       if (mask[i] & constrained_bits[d]) {
-        v[i][d] = 0.0;
-        for (int k = 0; k < NDERIV; k++) state[i][3 * k + d] = 0.0;
+        v[i][d] = accel[i][d] = 0.0;
+        for (int k = 0; k < granwave::GEAR5_NHIGH; k++) high[i][3 * k + d] = 0.0;
       }
   }
 }
@@ -144,10 +145,10 @@ void FixGear5::initialise(int i)
   double **f = atom->f;
   for (int d = 0; d < 3; d++) {
     const bool moves = d < domain->dimension && !(mask[i] & constrained_bits[d]);
-    state[i][d] = moves ? fm * f[i][d] : 0.0;
-    for (int k = 1; k < NDERIV; k++) state[i][3 * k + d] = 0.0;
+    accel[i][d] = moves ? fm * f[i][d] : 0.0;
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) high[i][3 * k + d] = 0.0;
   }
-  state[i][FLAG] = 1.0;
+  high[i][FLAG] = 1.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,10 +171,10 @@ void FixGear5::initial_integrate(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     // atoms created during the run (create_attribute)
-    if (state[i][FLAG] == 0.0) initialise(i);
+    if (high[i][FLAG] == 0.0) initialise(i);
     for (int d = 0; d < dimension; d++)
       if (!(mask[i] & constrained_bits[d]))
-        granwave::gear5_predict<3>(coeffs, x[i][d], v[i][d], &state[i][d]);
+        granwave::gear5_predict<3>(coeffs, x[i][d], v[i][d], accel[i][d], &high[i][d]);
   }
 }
 
@@ -193,7 +194,8 @@ void FixGear5::final_integrate()
     const double fm = force->ftm2v * inverse_mass(i);
     for (int d = 0; d < dimension; d++)
       if (!(mask[i] & constrained_bits[d]))
-        granwave::gear5_correct<3>(coeffs, fm * f[i][d], x[i][d], v[i][d], &state[i][d]);
+        granwave::gear5_correct<3>(coeffs, fm * f[i][d], x[i][d], v[i][d], accel[i][d],
+                                   &high[i][d]);
   }
 }
 
@@ -201,18 +203,18 @@ void FixGear5::final_integrate()
 
 void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
 {
-  if (state[i][FLAG] == 0.0) initialise(i);
-  state[i][dim] = a;
-  state[i][3 + dim] = b;
-  state[i][6 + dim] = c;
-  state[i][9 + dim] = d;
+  if (high[i][FLAG] == 0.0) initialise(i);
+  accel[i][dim] = a;
+  high[i][dim] = b;
+  high[i][3 + dim] = c;
+  high[i][6 + dim] = d;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixGear5::derivative(int i, int dim, int order) const
 {
-  return state[i][3 * (order - 2) + dim];
+  return order == 2 ? accel[i][dim] : high[i][3 * (order - 3) + dim];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -233,29 +235,33 @@ double FixGear5::memory_usage()
 
 void FixGear5::grow_arrays(int nmax)
 {
-  memory->grow(state, nmax, NVALUES, "gear5:state");
-  array_atom = state;
+  memory->grow(accel, nmax, 3, "gear5:accel");
+  memory->grow(high, nmax, NHIGH, "gear5:high");
+  array_atom = accel;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::copy_arrays(int i, int j, int /*delflag*/)
 {
-  memcpy(state[j], state[i], NVALUES * sizeof(double));
+  memcpy(accel[j], accel[i], 3 * sizeof(double));
+  memcpy(high[j], high[i], NHIGH * sizeof(double));
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::set_arrays(int i)
 {
-  memset(state[i], 0, NVALUES * sizeof(double));
+  memset(accel[i], 0, 3 * sizeof(double));
+  memset(high[i], 0, NHIGH * sizeof(double));
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::pack_exchange(int i, double *buf)
 {
-  memcpy(buf, state[i], NVALUES * sizeof(double));
+  memcpy(buf, accel[i], 3 * sizeof(double));
+  memcpy(buf + 3, high[i], NHIGH * sizeof(double));
   return NVALUES;
 }
 
@@ -263,7 +269,8 @@ int FixGear5::pack_exchange(int i, double *buf)
 
 int FixGear5::unpack_exchange(int nlocal, double *buf)
 {
-  memcpy(state[nlocal], buf, NVALUES * sizeof(double));
+  memcpy(accel[nlocal], buf, 3 * sizeof(double));
+  memcpy(high[nlocal], buf + 3, NHIGH * sizeof(double));
   return NVALUES;
 }
 
@@ -274,8 +281,7 @@ int FixGear5::unpack_exchange(int nlocal, double *buf)
 int FixGear5::pack_restart(int i, double *buf)
 {
   buf[0] = NVALUES + 1;
-  memcpy(&buf[1], state[i], NVALUES * sizeof(double));
-  return NVALUES + 1;
+  return 1 + pack_exchange(i, buf + 1);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -285,7 +291,7 @@ void FixGear5::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  memcpy(state[nlocal], &extra[nlocal][m + 1], NVALUES * sizeof(double));
+  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -44,18 +44,19 @@ class FixGear5 : public Fix {
   bool is_constrained(int i, int dim) const;
 
  private:
-  static constexpr int NDERIV = granwave::GEAR5_NDERIV;
-  static constexpr int FLAG = 3 * NDERIV;    // column of the initialised flag
-  static constexpr int NVALUES = FLAG + 1;
+  static constexpr int FLAG = 3 * granwave::GEAR5_NHIGH;    // column of the flag in high
+  static constexpr int NHIGH = FLAG + 1;
+  static constexpr int NVALUES = 3 + NHIGH;    // per atom in exchange and restart
 
   double c0;
   granwave::Gear5Coeffs coeffs;
   int constrained_bits[3];    // OR of the group bits constraining x, y, z
 
-  // per atom: x'', x''', x'''', x^(5), each as x y z, then the flag
-  // (0 = not yet initialised). The first three columns are the per-atom
-  // output (ax, ay, az).
-  double **state;
+  // per atom: accel = x'' (x y z), also the per-atom output, which must be
+  // a contiguous 3-column array; high = x''', x'''', x^(5), each as x y z,
+  // then the flag (0 = not yet initialised)
+  double **accel;
+  double **high;
 
   void initialise(int i);
   double inverse_mass(int i) const;

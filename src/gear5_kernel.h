@@ -2,14 +2,13 @@
    granwave: fifth-order (six-value) Gear predictor-corrector for one
    component of a second-order ODE x'' = a(x, x', t).
 
-   The state is x, v = x' and the four higher derivatives
-   d[0] = x'', d[1] = x''', d[2] = x'''', d[3] = x^(5), all UNSCALED.
-   Allen & Tildesley's scaled values r_k = dt^k/k! x^(k) underflow into
-   denormal numbers with SI units and dt ~ 1e-7 s (a kernel ran 7x slower);
-   here the dt factors live in the coefficients instead, computed once per
-   time step size. The predictor is the Taylor (Pascal) step in Horner form;
-   the corrector adds c_k k!/dt^k * (dt^2/2)(a_new - a_pred) to x^(k) with
-   Gear's c = (c0, 251/360, 1, 11/18, 1/6, 1/60).
+   The state is x, v = x', a = x'' and h = (x''', x'''', x^(5)), all
+   UNSCALED. Allen & Tildesley's scaled values r_k = dt^k/k! x^(k) underflow
+   into denormal numbers with SI units and dt ~ 1e-7 s (a kernel ran 7x
+   slower); here the dt factors live in the coefficients instead, computed
+   once per time step size. The predictor is the Taylor (Pascal) step in
+   Horner form; the corrector adds c_k k!/dt^k * (dt^2/2)(a_new - a_pred)
+   to x^(k) with Gear's c = (c0, 251/360, 1, 11/18, 1/6, 1/60).
 
    Unscaled storage is not enough on its own: where the acceleration is
    constant (a_x = 0 in a quiet lattice, free flight) the corrector damps
@@ -31,16 +30,16 @@ namespace granwave {
 constexpr double GEAR5_C0_3_20 = 3.0 / 20.0;
 constexpr double GEAR5_C0_3_16 = 3.0 / 16.0;
 
-// Number of stored higher derivatives per component (x'' .. x^(5)).
-constexpr int GEAR5_NDERIV = 4;
+// Number of derivatives above x'' per component (x''', x'''', x^(5)).
+constexpr int GEAR5_NHIGH = 3;
 
 constexpr double GEAR5_FLUSH = 1e-250;
 
 struct Gear5Coeffs {
-  double dt;                  // predictor Horner factors: dt, dt/2 .. dt/5
+  double dt;                     // predictor Horner factors: dt, dt/2 .. dt/5
   double h2, h3, h4, h5;
-  double k0, k1, k3, k4, k5;  // corrector gains on (a_new - a_pred)
-  double tiny3, tiny4, tiny5; // flush-to-zero limits GEAR5_FLUSH / dt^k
+  double k0, k1, k3, k4, k5;     // corrector gains on (a_new - a_pred)
+  double tiny3, tiny4, tiny5;    // flush-to-zero limits GEAR5_FLUSH / dt^k
 };
 
 inline Gear5Coeffs gear5_coeffs(double dt, double c0)
@@ -63,20 +62,20 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
   return c;
 }
 
-// The higher derivatives of one component are d[0], d[S], d[2S], d[3S]:
-// S = 1 for a plain array, S = 3 when the x, y, z components of each
-// derivative are interleaved (fix gear5's per-atom layout).
+// h[0] = x''', h[S] = x'''', h[2S] = x^(5) of one component: S = 1 for a
+// plain array, S = 3 when the x, y, z components of each derivative are
+// interleaved (fix gear5's per-atom layout).
 
 // Taylor step of all six values; in place works because each line reads
 // only values of higher order that are still the old ones.
 template <int S = 1>
-inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double *d)
+inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double &a, double *h)
 {
-  x += c.dt * (v + c.h2 * (d[0] + c.h3 * (d[S] + c.h4 * (d[2 * S] + c.h5 * d[3 * S]))));
-  v += c.dt * (d[0] + c.h2 * (d[S] + c.h3 * (d[2 * S] + c.h4 * d[3 * S])));
-  d[0] += c.dt * (d[S] + c.h2 * (d[2 * S] + c.h3 * d[3 * S]));
-  d[S] += c.dt * (d[2 * S] + c.h2 * d[3 * S]);
-  d[2 * S] += c.dt * d[3 * S];
+  x += c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S]))));
+  v += c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S])));
+  a += c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S]));
+  h[0] += c.dt * (h[S] + c.h2 * h[2 * S]);
+  h[S] += c.dt * h[2 * S];
 }
 
 inline double gear5_flush(double value, double tiny)
@@ -86,15 +85,16 @@ inline double gear5_flush(double value, double tiny)
 
 // Correction from the acceleration evaluated at the predicted state.
 template <int S = 1>
-inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double *d)
+inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double &a,
+                          double *h)
 {
-  const double delta = a_new - d[0];
+  const double delta = a_new - a;
   x += c.k0 * delta;
   v += c.k1 * delta;
-  d[0] = a_new;
-  d[S] = gear5_flush(d[S] + c.k3 * delta, c.tiny3);
-  d[2 * S] = gear5_flush(d[2 * S] + c.k4 * delta, c.tiny4);
-  d[3 * S] = gear5_flush(d[3 * S] + c.k5 * delta, c.tiny5);
+  a = a_new;
+  h[0] = gear5_flush(h[0] + c.k3 * delta, c.tiny3);
+  h[S] = gear5_flush(h[S] + c.k4 * delta, c.tiny4);
+  h[2 * S] = gear5_flush(h[2 * S] + c.k5 * delta, c.tiny5);
 }
 
 }    // namespace granwave

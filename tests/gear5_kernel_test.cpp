@@ -22,15 +22,15 @@ using Accel = std::function<double(double x, double v, double t)>;
 
 struct State {
   double x, v;
-  std::array<double, granwave::GEAR5_NDERIV> d;
+  std::array<double, 1 + granwave::GEAR5_NHIGH> d;    // x'', x''', x'''', x^(5)
 };
 
 State integrate(State s, const Accel &accel, double c0, double dt, int nsteps)
 {
   const auto coeffs = granwave::gear5_coeffs(dt, c0);
   for (int n = 1; n <= nsteps; ++n) {
-    granwave::gear5_predict(coeffs, s.x, s.v, s.d.data());
-    granwave::gear5_correct(coeffs, accel(s.x, s.v, n * dt), s.x, s.v, s.d.data());
+    granwave::gear5_predict(coeffs, s.x, s.v, s.d[0], &s.d[1]);
+    granwave::gear5_correct(coeffs, accel(s.x, s.v, n * dt), s.x, s.v, s.d[0], &s.d[1]);
   }
   return s;
 }
@@ -161,8 +161,8 @@ TEST(Gear5Kernel, DecayingDerivativesNeverSubnormal)
     const auto coeffs = granwave::gear5_coeffs(1e-7, GEAR5_C0_3_20);
     int subnormal = 0, steps_to_zero = -1;
     for (int n = 0; n < 20000; ++n) {
-      granwave::gear5_predict(coeffs, s.x, s.v, s.d.data());
-      granwave::gear5_correct(coeffs, a, s.x, s.v, s.d.data());
+      granwave::gear5_predict(coeffs, s.x, s.v, s.d[0], &s.d[1]);
+      granwave::gear5_correct(coeffs, a, s.x, s.v, s.d[0], &s.d[1]);
       for (double value : {s.x, s.v, s.d[0], s.d[1], s.d[2], s.d[3]})
         if (std::fpclassify(value) == FP_SUBNORMAL) ++subnormal;
       if (steps_to_zero < 0 && s.d[1] == 0.0 && s.d[2] == 0.0 && s.d[3] == 0.0) steps_to_zero = n;
