@@ -7,3 +7,16 @@ add_test(NAME fix_gear5_scene_restart_sort_mpi
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gear5_scene.py ${GRANWAVE_LMP}
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_scene.lmp ${GRANWAVE_MPIRUN})
 set_tests_properties(fix_gear5_scene_restart_sort_mpi PROPERTIES PROCESSORS 2)
+
+# bad input: each must stop with an ERROR line naming the problem
+granwave_error_test(fix_gear5_unknown_keyword gear5_bad.lmp "unknown keyword foo" -var args foo)
+granwave_error_test(fix_gear5_constrain_missing gear5_bad.lmp "constrain needs a group and dimensions"
+                    -var args "constrain bottom")
+granwave_error_test(fix_gear5_unknown_group gear5_bad.lmp "group nosuch does not exist"
+                    -var args "constrain nosuch y")
+granwave_error_test(fix_gear5_bad_dims gear5_bad.lmp "constrain dimensions xw"
+                    -var args "constrain bottom xw")
+granwave_error_test(fix_gear5_c0_missing gear5_bad.lmp "c0 needs a value" -var args c0)
+granwave_error_test(fix_gear5_bad_c0 gear5_bad.lmp "c0 0.15: use 3/20 or 3/16" -var args "c0 0.15")
+granwave_error_test(fix_gear5_z_in_2d gear5_bad.lmp "cannot constrain z for a 2d simulation"
+                    -var args "constrain bottom yz" -var dim 2)
