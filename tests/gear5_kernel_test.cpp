@@ -170,6 +170,8 @@ TEST(Gear5Kernel, DecayingDerivativesNeverSubnormal)
     std::printf("a = %g: x''' x'''' x5 = %.3e %.3e %.3e, exactly 0 after %d steps\n", a, s.d[1],
                 s.d[2], s.d[3], steps_to_zero);
     EXPECT_EQ(subnormal, 0);
-    if (a == 0.0) EXPECT_GE(steps_to_zero, 0);
+    if (a == 0.0) {
+      EXPECT_GE(steps_to_zero, 0);
+    }
   }
 }
