@@ -4,6 +4,7 @@
 
 #include "granwave_register.h"
 
+#include "fix_gear5.h"
 #include "fix_wall_drive.h"
 
 #include "lammps.h"
@@ -40,6 +41,9 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
     plugin.handle = handle;
     (*regfunc)(&plugin, lmp);
   };
+
+  plugin.creator.v2 = &styled_creator<FixGear5>;
+  add("fix", "gear5", "granwave fifth-order Gear predictor-corrector with constrained components");
 
   plugin.creator.v2 = &styled_creator<FixWallDrive>;
   add("fix", "wall/drive", "granwave prescribed step or sine motion of a wall group");
