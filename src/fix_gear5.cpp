@@ -10,11 +10,13 @@
 #include "fix_gear5.h"
 
 #include "atom.h"
+#include "fix_wall_drive.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 
 #include <cstring>
@@ -101,6 +103,17 @@ void FixGear5::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix gear5 does not support run_style respa");
   reset_dt();
+
+  // components moved by fix wall/drive are neither integrated nor put at
+  // rest here, whatever the order in which the fixes were defined
+  for (int d = 0; d < 3; d++) {
+    prescribed_bits[d] = 0;
+    for (int m = 0; m < modify->nfix; m++) {
+      auto drive = dynamic_cast<FixWallDrive *>(modify->fix[m]);
+      if (drive && drive->driven_dim() == d) prescribed_bits[d] |= drive->groupbit;
+    }
+    held_bits[d] = constrained_bits[d] | prescribed_bits[d];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -116,7 +129,8 @@ void FixGear5::reset_dt()
 /* ----------------------------------------------------------------------
    atoms seen for the first time start from a = f/m and zero higher
    derivatives; the others keep their state, so a new run continues the
-   old one. Constrained components are put at rest at every run.
+   old one. Constrained components are put at rest at every run, unless
+   fix wall/drive moves them.
 ------------------------------------------------------------------------- */
 
 void FixGear5::setup(int /*vflag*/)
@@ -129,7 +143,7 @@ void FixGear5::setup(int /*vflag*/)
     if (!(mask[i] & groupbit)) continue;
     if (high[i][FLAG] == 0.0) initialise(i);
     for (int d = 0; d < domain->dimension; d++)
-      if (mask[i] & constrained_bits[d]) {
+      if ((mask[i] & constrained_bits[d]) && !(mask[i] & prescribed_bits[d])) {
         v[i][d] = accel[i][d] = 0.0;
         for (int k = 0; k < granwave::GEAR5_NHIGH; k++) high[i][3 * k + d] = 0.0;
       }
@@ -144,7 +158,7 @@ void FixGear5::initialise(int i)
   const int *mask = atom->mask;
   double **f = atom->f;
   for (int d = 0; d < 3; d++) {
-    const bool moves = d < domain->dimension && !(mask[i] & constrained_bits[d]);
+    const bool moves = d < domain->dimension && !(mask[i] & held_bits[d]);
     accel[i][d] = moves ? fm * f[i][d] : 0.0;
     for (int k = 0; k < granwave::GEAR5_NHIGH; k++) high[i][3 * k + d] = 0.0;
   }
@@ -173,7 +187,7 @@ void FixGear5::initial_integrate(int /*vflag*/)
     // atoms created during the run (create_attribute)
     if (high[i][FLAG] == 0.0) initialise(i);
     for (int d = 0; d < dimension; d++)
-      if (!(mask[i] & constrained_bits[d]))
+      if (!(mask[i] & held_bits[d]))
         granwave::gear5_predict<3>(coeffs, x[i][d], v[i][d], accel[i][d], &high[i][d]);
   }
 }
@@ -193,7 +207,7 @@ void FixGear5::final_integrate()
     if (!(mask[i] & groupbit)) continue;
     const double fm = force->ftm2v * inverse_mass(i);
     for (int d = 0; d < dimension; d++)
-      if (!(mask[i] & constrained_bits[d]))
+      if (!(mask[i] & held_bits[d]))
         granwave::gear5_correct<3>(coeffs, fm * f[i][d], x[i][d], v[i][d], accel[i][d],
                                    &high[i][d]);
   }
@@ -215,13 +229,6 @@ void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
 double FixGear5::derivative(int i, int dim, int order) const
 {
   return order == 2 ? accel[i][dim] : high[i][3 * (order - 3) + dim];
-}
-
-/* ---------------------------------------------------------------------- */
-
-bool FixGear5::is_constrained(int i, int dim) const
-{
-  return (atom->mask[i] & constrained_bits[dim]) != 0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -40,8 +40,6 @@ class FixGear5 : public Fix {
   void prescribe(int i, int dim, double a, double b, double c, double d);
   // Stored derivative x^(order) of local atom i, order 2..5.
   double derivative(int i, int dim, int order) const;
-  // True if gear5 leaves this component of local atom i alone.
-  bool is_constrained(int i, int dim) const;
 
  private:
   static constexpr int FLAG = 3 * granwave::GEAR5_NHIGH;    // column of the flag in high
@@ -51,6 +49,8 @@ class FixGear5 : public Fix {
   double c0;
   granwave::Gear5Coeffs coeffs;
   int constrained_bits[3];    // OR of the group bits constraining x, y, z
+  int prescribed_bits[3];     // OR of the group bits fix wall/drive moves in x, y, z
+  int held_bits[3];           // not integrated: constrained or prescribed
 
   // per atom: accel = x'' (x y z), also the per-atom output, which must be
   // a contiguous 3-column array; high = x''', x'''', x^(5), each as x y z,

@@ -8,7 +8,9 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_gear5.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 
 #include <cmath>
@@ -115,6 +117,9 @@ int FixWallDrive::setmask()
 void FixWallDrive::init()
 {
   sync_clock();
+  gears.clear();
+  for (int m = 0; m < modify->nfix; m++)
+    if (auto gear = dynamic_cast<FixGear5 *>(modify->fix[m])) gears.push_back(gear);
 }
 
 void FixWallDrive::reset_dt()
@@ -135,10 +140,11 @@ double FixWallDrive::drive_time() const
 }
 
 /* ----------------------------------------------------------------------
-   set the driven component to x0 + u(t), its velocity to u'(t)
+   set the driven component to x0 + u(t), its velocity to u'(t) and, if
+   derivatives is set, fix gear5's stored higher derivatives to those of u
 ------------------------------------------------------------------------- */
 
-void FixWallDrive::impose(double t)
+void FixWallDrive::impose(double t, bool derivatives)
 {
   const granwave::DriveState s = granwave::drive_state(shape, amplitude, omega, t);
   double **x = atom->x;
@@ -150,6 +156,8 @@ void FixWallDrive::impose(double t)
     if (mask[i] & groupbit) {
       x[i][dim] = xorigin[i] + s.d[0];
       v[i][dim] = s.d[1];
+      if (derivatives)
+        for (auto gear : gears) gear->prescribe(i, dim, s.d[2], s.d[3], s.d[4], s.d[5]);
     }
 }
 
@@ -160,7 +168,16 @@ void FixWallDrive::impose(double t)
 
 void FixWallDrive::setup_pre_exchange()
 {
-  impose(drive_time());
+  impose(drive_time(), false);
+}
+
+/* ----------------------------------------------------------------------
+   after the set-up forces: hand the drive's derivatives to fix gear5
+------------------------------------------------------------------------- */
+
+void FixWallDrive::setup(int /*vflag*/)
+{
+  impose(drive_time(), true);
 }
 
 /* ----------------------------------------------------------------------
@@ -171,12 +188,12 @@ void FixWallDrive::setup_pre_exchange()
 
 void FixWallDrive::post_integrate()
 {
-  impose(drive_time());
+  impose(drive_time(), true);
 }
 
 void FixWallDrive::end_of_step()
 {
-  impose(drive_time());
+  impose(drive_time(), true);
 }
 
 /* ----------------------------------------------------------------------

@@ -10,6 +10,8 @@
 #include "fix.h"
 #include "wall_drive_kernel.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixWallDrive : public Fix {
@@ -20,9 +22,11 @@ class FixWallDrive : public Fix {
   void init() override;
   void reset_dt() override;
   void setup_pre_exchange() override;
+  void setup(int) override;
   void post_integrate() override;
   void end_of_step() override;
   double compute_vector(int) override;
+  int driven_dim() const { return dim; }
 
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -45,10 +49,11 @@ class FixWallDrive : public Fix {
   bigint clock_step;
   double clock_dt;                // timestep size since clock_step
   double *xorigin;                // per-atom reference position x0 of component dim
+  std::vector<class FixGear5 *> gears;    // integrators whose stored derivatives follow u(t)
 
   void sync_clock();
   double drive_time() const;
-  void impose(double t);
+  void impose(double t, bool derivatives);
 };
 
 }    // namespace LAMMPS_NS

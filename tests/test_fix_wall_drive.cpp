@@ -3,6 +3,9 @@
 
 #include "lammps_fixture.h"
 
+#include "fix.h"
+#include "modify.h"
+
 #include <cmath>
 
 using granwave_test::gather;
@@ -141,4 +144,55 @@ TEST_F(LammpsTest, StartDelaysTheDrive)
   run("run 30");
   const double t = 3e-5, w = 2.0 * M_PI * 1000.0;
   EXPECT_NEAR(granwave_test::evaluate(lmp, "f_drive[1]"), 1e-5 * std::sin(w * t), 1e-18);
+}
+
+namespace {
+
+// Run the scene under fix gear5 with the left wall driven in x; gear5's
+// constraint line and the fix order vary. Returns x, v and gear5's a.
+struct GearRun {
+  std::vector<double> x0, x, v, a;
+};
+
+GearRun run_with_gear5(LAMMPS_NS::LAMMPS *lmp, const std::string &fixes)
+{
+  granwave_test::commands(lmp, SCENE);
+  GearRun r;
+  r.x0 = gather(lmp, "x");
+  granwave_test::commands(lmp, "unfix 2d\n" + fixes + "\nrun 200");
+  r.x = gather(lmp, "x");
+  r.v = gather(lmp, "v");
+  auto gear = lmp->modify->fix[lmp->modify->find_fix("gear")];
+  r.a = gather(lmp, gear->array_atom, 3);
+  return r;
+}
+
+}    // namespace
+
+TEST_F(LammpsTest, Gear5FollowsTheDriveInAnyOrder)
+{
+  const std::string drive = "fix drive left wall/drive x sine 1e-5 1000";
+  const auto ref =
+      run_with_gear5(lmp, "fix gear all gear5 constrain left x\n" + drive);
+  const double t = 200 * 1e-6, w = 2.0 * M_PI * 1000.0;
+  int nwall = 0;
+  for (size_t i = 0; i < ref.x0.size(); i += 3)
+    if (ref.x0[i] < 0.0003) {
+      ++nwall;
+      EXPECT_DOUBLE_EQ(ref.x[i], ref.x0[i] + 1e-5 * std::sin(w * t));
+      EXPECT_DOUBLE_EQ(ref.v[i], 1e-5 * w * std::cos(w * t));
+      EXPECT_DOUBLE_EQ(ref.a[i], -1e-5 * w * w * std::sin(w * t));
+      EXPECT_NE(ref.x[i + 1], ref.x0[i + 1]);    // free in y
+    }
+  EXPECT_GT(nwall, 3);
+
+  // drive defined first, and a driven component that gear5 does not constrain
+  for (const std::string fixes : {drive + "\nfix gear all gear5 constrain left x",
+                                  "fix gear all gear5\n" + drive}) {
+    TearDown();
+    SetUp();
+    const auto other = run_with_gear5(lmp, fixes);
+    EXPECT_EQ(other.x, ref.x) << fixes;
+    EXPECT_EQ(other.v, ref.v) << fixes;
+  }
 }
