@@ -10,9 +10,9 @@
 #include "fix_gear5.h"
 
 #include "atom.h"
-#include "fix_wall_drive.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_wall_drive.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
