@@ -5,7 +5,9 @@
 #include "granwave_register.h"
 
 #include "fix_gear5.h"
+#include "fix_lattice_bonds.h"
 #include "fix_wall_drive.h"
+#include "pair_hertz_lattice.h"
 
 #include "lammps.h"
 
@@ -47,4 +49,10 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
 
   plugin.creator.v2 = &styled_creator<FixWallDrive>;
   add("fix", "wall/drive", "granwave prescribed step or sine motion of a wall group");
+
+  plugin.creator.v1 = &pair_creator<PairHertzLattice>;
+  add("pair", "hertz/lattice", "granwave Hertz contacts with dissipation over a frozen bond topology");
+
+  plugin.creator.v2 = &styled_creator<FixLatticeBonds>;
+  add("fix", "LATTICE_BONDS", "granwave internal: frozen bond topology of pair hertz/lattice");
 }

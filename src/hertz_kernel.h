@@ -1,0 +1,74 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: Hertz contact with normal and tangential viscous dissipation
+   (Melin, PRE 49, 2353 (1994), Sec. II). Header-only, no LAMMPS
+   dependency, so the force law is unit-tested on its own.
+------------------------------------------------------------------------- */
+
+#ifndef GRANWAVE_HERTZ_KERNEL_H
+#define GRANWAVE_HERTZ_KERNEL_H
+
+#include <cmath>
+
+namespace granwave {
+
+// g = Y sqrt(Reff), Reff = Ri Rj / (Ri + Rj)
+inline double hertz_stiffness(double Y, double Ri, double Rj)
+{
+  return Y * std::sqrt(Ri * Rj / (Ri + Rj));
+}
+
+inline double effective_mass(double mi, double mj)
+{
+  return mi * mj / (mi + mj);
+}
+
+// elastic force magnitude g d^1.5 and energy (2/5) g d^2.5 for overlap d > 0;
+// d*sqrt(d) instead of pow() keeps the hot loop cheap
+inline double hertz_force(double g, double d)
+{
+  return d > 0.0 ? g * d * std::sqrt(d) : 0.0;
+}
+
+inline double hertz_energy(double g, double d)
+{
+  return d > 0.0 ? 0.4 * g * d * d * std::sqrt(d) : 0.0;
+}
+
+// in-plane perpendicular t = (-u_y, u_x) of a 2D unit vector
+inline void perpendicular_2d(const double u[3], double t[3])
+{
+  t[0] = -u[1];
+  t[1] = u[0];
+  t[2] = 0.0;
+}
+
+// Force on i from j for del = xi - xj (rsq = |del|^2), radsum = Ri + Rj,
+// vij = vi - vj, cn = gamma_n m_eff, cs = gamma_s m_eff:
+//   f = g d^1.5 u - cn (u.vij) u - cs (vij - (u.vij) u),   u = del / r.
+// The tangential term is the full tangential part of vij; in 2D it equals
+// (t.vij) t with t = perpendicular_2d(u). With DAMP false the dissipation is
+// not computed at all. Returns the overlap d = radsum - r > 0, or 0 (and
+// leaves f untouched) when the spheres do not touch.
+template <bool DAMP>
+inline double hertz_contact(const double del[3], double rsq, double radsum, double g, double cn,
+                            double cs, const double vij[3], double f[3])
+{
+  if (rsq >= radsum * radsum) return 0.0;
+  const double r = std::sqrt(rsq);
+  const double d = radsum - r;
+  const double rinv = 1.0 / r;
+  const double u[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+  double fn = g * d * std::sqrt(d);
+  if (DAMP) {
+    const double vn = u[0] * vij[0] + u[1] * vij[1] + u[2] * vij[2];
+    fn -= cn * vn;
+    for (int k = 0; k < 3; ++k) f[k] = fn * u[k] - cs * (vij[k] - vn * u[k]);
+  } else {
+    for (int k = 0; k < 3; ++k) f[k] = fn * u[k];
+  }
+  return d;
+}
+
+}    // namespace granwave
+
+#endif

@@ -1,0 +1,514 @@
+/* ----------------------------------------------------------------------
+   granwave: pair_style hertz/lattice
+   Hertz repulsion g d^1.5 plus normal and tangential viscous dissipation,
+   acting only between the bonded partners found at the start of the first
+   run. The partner IDs live in the internal fix LATTICE_BONDS (migration,
+   sorting, restart); each step loops over a local list of index pairs.
+------------------------------------------------------------------------- */
+
+#include "pair_hertz_lattice.h"
+
+#include "fix_lattice_bonds.h"
+#include "hertz_kernel.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using granwave::effective_mass;
+using granwave::hertz_contact;
+using granwave::hertz_energy;
+using granwave::hertz_stiffness;
+
+/* ---------------------------------------------------------------------- */
+
+PairHertzLattice::PairHertzLattice(LAMMPS *lmp) :
+    Pair(lmp), tolerance(0.05), unbonded_error(0), check_every(1000), Y(nullptr),
+    gamma_n(nullptr), gamma_s(nullptr), damping(0), maxrad(0.0), fix_bonds(nullptr), bonds_ncalls(-1)
+{
+  single_enable = 1;
+  restartinfo = 1;
+  finitecutflag = 1;
+  // the tangential force is not central: tally the virial pair by pair
+  no_virial_fdotr_compute = 1;
+  single_extra = 3;
+  svector = new double[single_extra];
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairHertzLattice::~PairHertzLattice()
+{
+  delete[] svector;
+  if (fix_bonds && modify->find_fix(FIX_ID) >= 0) modify->delete_fix(FIX_ID);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(Y);
+    memory->destroy(gamma_n);
+    memory->destroy(gamma_s);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairHertzLattice::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // the first force evaluation (setup of the first run) freezes the topology
+  if (!fix_bonds->built)
+    build_topology();
+  else if (check_every && update->ntimestep % check_every == 0)
+    check_unbonded();
+
+  if (neighbor->ncalls != bonds_ncalls) build_bond_list();
+
+  if (evflag) {
+    if (damping) {
+      if (force->newton_pair) eval<1, 1, 1>();
+      else eval<1, 1, 0>();
+    } else {
+      if (force->newton_pair) eval<1, 0, 1>();
+      else eval<1, 0, 0>();
+    }
+  } else {
+    if (damping) {
+      if (force->newton_pair) eval<0, 1, 1>();
+      else eval<0, 1, 0>();
+    } else {
+      if (force->newton_pair) eval<0, 0, 1>();
+      else eval<0, 0, 0>();
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int EVFLAG, int DAMP, int NEWTON_PAIR> void PairHertzLattice::eval()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+
+  for (const Bond &b : bonds) {
+    const int i = b.i;
+    const int j = b.j;
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+    double vij[3] = {0.0, 0.0, 0.0};
+    if (DAMP)
+      for (int k = 0; k < 3; ++k) vij[k] = v[i][k] - v[j][k];
+
+    double fij[3];
+    const double d =
+        hertz_contact<DAMP>(del, rsq, radius[i] + radius[j], b.g, b.cn, b.cs, vij, fij);
+    if (d == 0.0) continue;
+
+    f[i][0] += fij[0];
+    f[i][1] += fij[1];
+    f[i][2] += fij[2];
+    if (NEWTON_PAIR || j < nlocal) {
+      f[j][0] -= fij[0];
+      f[j][1] -= fij[1];
+      f[j][2] -= fij[2];
+    }
+    if (EVFLAG)
+      ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, eflag_either ? hertz_energy(b.g, d) : 0.0, 0.0,
+                   fij[0], fij[1], fij[2], del[0], del[1], del[2]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   visit every pair (i owned, j owned or ghost, j != i) closer than cut,
+   binning owned + ghost atoms into cells of at least cut. Both owned
+   atoms of a pair visit it, so each proc sees all partners of its atoms.
+------------------------------------------------------------------------- */
+
+template <class Visit> void PairHertzLattice::for_each_close_pair(double cut, Visit visit)
+{
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  if (nlocal == 0 || cut <= 0.0) return;
+
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = x[0][k];
+  for (int i = 1; i < nall; ++i)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], x[i][k]);
+      hi[k] = std::max(hi[k], x[i][k]);
+    }
+
+  int nbin[3];
+  for (int k = 0; k < 3; ++k) nbin[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cut));
+  auto bin_of = [&](int i, int k) {
+    return std::min(nbin[k] - 1, static_cast<int>((x[i][k] - lo[k]) / (hi[k] - lo[k]) * nbin[k]));
+  };
+
+  // linked lists of the atoms in each bin
+  std::vector<int> head(static_cast<size_t>(nbin[0]) * nbin[1] * nbin[2], -1);
+  std::vector<int> next(nall);
+  std::vector<int> ibin(nall);
+  for (int i = nall - 1; i >= 0; --i) {
+    const int b = (bin_of(i, 2) * nbin[1] + bin_of(i, 1)) * nbin[0] + bin_of(i, 0);
+    ibin[i] = b;
+    next[i] = head[b];
+    head[b] = i;
+  }
+
+  const double cutsq_visit = cut * cut;
+  for (int i = 0; i < nlocal; ++i) {
+    const int bx = ibin[i] % nbin[0];
+    const int by = (ibin[i] / nbin[0]) % nbin[1];
+    const int bz = ibin[i] / (nbin[0] * nbin[1]);
+    for (int cz = std::max(bz - 1, 0); cz <= std::min(bz + 1, nbin[2] - 1); ++cz)
+      for (int cy = std::max(by - 1, 0); cy <= std::min(by + 1, nbin[1] - 1); ++cy)
+        for (int cx = std::max(bx - 1, 0); cx <= std::min(bx + 1, nbin[0] - 1); ++cx)
+          for (int j = head[(cz * nbin[1] + cy) * nbin[0] + cx]; j >= 0; j = next[j]) {
+            if (j == i) continue;
+            const double dx = x[i][0] - x[j][0];
+            const double dy = x[i][1] - x[j][1];
+            const double dz = x[i][2] - x[j][2];
+            const double rsq = dx * dx + dy * dy + dz * dz;
+            if (rsq < cutsq_visit) visit(i, j, rsq);
+          }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   every pair with r < (1 + tolerance) (Ri + Rj) becomes a bond; each atom
+   stores the IDs of all its partners
+------------------------------------------------------------------------- */
+
+void PairHertzLattice::build_topology()
+{
+  const tagint *tag = atom->tag;
+  const double *radius = atom->radius;
+  int *npartner = fix_bonds->npartner;
+  tagint **partner = fix_bonds->partner;
+  const double factor = 1.0 + tolerance;
+
+  for (int i = 0; i < atom->nlocal; ++i) npartner[i] = 0;
+  int overflow = 0;
+  for_each_close_pair(2.0 * factor * maxrad, [&](int i, int j, double rsq) {
+    const double reach = factor * (radius[i] + radius[j]);
+    // periodic images of i itself, or a second image of a partner, are no new bond
+    if (rsq >= reach * reach || tag[j] == tag[i] || fix_bonds->has_partner(i, tag[j])) return;
+    if (npartner[i] == FixLatticeBonds::MAXPARTNER)
+      overflow = 1;
+    else
+      partner[i][npartner[i]++] = tag[j];
+  });
+
+  int overflow_any;
+  MPI_Allreduce(&overflow, &overflow_any, 1, MPI_INT, MPI_MAX, world);
+  if (overflow_any)
+    error->all(FLERR,
+               "Pair hertz/lattice: an atom has more than {} partners within tolerance {}; "
+               "reduce the tolerance",
+               FixLatticeBonds::MAXPARTNER, tolerance);
+
+  bigint nends = 0;
+  for (int i = 0; i < atom->nlocal; ++i) nends += npartner[i];
+  bigint nends_all;
+  MPI_Allreduce(&nends, &nends_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Pair hertz/lattice: froze {} bonds (tolerance {})\n", nends_all / 2,
+                   tolerance);
+
+  fix_bonds->built = 1;
+  bonds_ncalls = -1;
+}
+
+/* ----------------------------------------------------------------------
+   count touching pairs that are not bonded (each pair once, by the owner
+   of the lower ID)
+------------------------------------------------------------------------- */
+
+void PairHertzLattice::check_unbonded()
+{
+  const tagint *tag = atom->tag;
+  const double *radius = atom->radius;
+  bigint count = 0;
+  for_each_close_pair(2.0 * maxrad, [&](int i, int j, double rsq) {
+    const double radsum = radius[i] + radius[j];
+    if (tag[i] < tag[j] && rsq < radsum * radsum && !fix_bonds->has_partner(i, tag[j])) ++count;
+  });
+  bigint count_all;
+  MPI_Allreduce(&count, &count_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (count_all == 0) return;
+
+  const std::string msg = fmt::format(
+      "Pair hertz/lattice: {} non-bonded pairs in contact at step {}; the frozen topology "
+      "no longer describes the packing",
+      count_all, update->ntimestep);
+  if (unbonded_error) error->all(FLERR, msg);
+  if (comm->me == 0) error->warning(FLERR, msg);
+}
+
+/* ----------------------------------------------------------------------
+   local bond list from the partner IDs. newton on: each bond once
+   globally, by the owner of the lower ID (ghost forces are reverse
+   communicated); newton off: also every bond to a ghost, forces on owned
+   atoms only. j is the image of the partner closest to i.
+------------------------------------------------------------------------- */
+
+void PairHertzLattice::build_bond_list()
+{
+  const tagint *tag = atom->tag;
+  const int *type = atom->type;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+
+  bonds.clear();
+  for (int i = 0; i < nlocal; ++i)
+    for (int n = 0; n < fix_bonds->npartner[i]; ++n) {
+      const tagint jtag = fix_bonds->partner[i][n];
+      int j = atom->map(jtag);
+      // a partner that is not even a ghost here is too far away to touch
+      if (j < 0) continue;
+      j = domain->closest_image(i, j);
+      if (!(tag[i] < jtag || (!newton_pair && j >= nlocal))) continue;
+      const int itype = type[i];
+      const int jtype = type[j];
+      const double meff = effective_mass(rmass[i], rmass[j]);
+      bonds.push_back({i, j, hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
+                       gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff});
+    }
+  bonds_ncalls = neighbor->ncalls;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairHertzLattice::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(Y, n + 1, n + 1, "pair:Y");
+  memory->create(gamma_n, n + 1, n + 1, "pair:gamma_n");
+  memory->create(gamma_s, n + 1, n + 1, "pair:gamma_s");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style hertz/lattice [tolerance s] [unbonded warn|error] [check N]
+------------------------------------------------------------------------- */
+
+void PairHertzLattice::settings(int narg, char **arg)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Illegal pair_style hertz/lattice command: missing value for {}",
+                 arg[iarg]);
+    if (strcmp(arg[iarg], "tolerance") == 0) {
+      tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tolerance < 0.0)
+        error->all(FLERR, "Illegal pair_style hertz/lattice tolerance {}: must be >= 0",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "unbonded") == 0) {
+      if (strcmp(arg[iarg + 1], "warn") == 0)
+        unbonded_error = 0;
+      else if (strcmp(arg[iarg + 1], "error") == 0)
+        unbonded_error = 1;
+      else
+        error->all(FLERR, "Illegal pair_style hertz/lattice unbonded {}: must be warn or error",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "check") == 0) {
+      check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (check_every < 0)
+        error->all(FLERR, "Illegal pair_style hertz/lattice check {}: must be >= 0",
+                   arg[iarg + 1]);
+    } else
+      error->all(FLERR, "Unknown pair_style hertz/lattice keyword: {}", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J Y gamma_n gamma_s
+------------------------------------------------------------------------- */
+
+void PairHertzLattice::coeff(int narg, char **arg)
+{
+  if (narg != 5)
+    error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J Y gamma_n gamma_s");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double Y_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double gamma_n_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double gamma_s_one = utils::numeric(FLERR, arg[4], false, lmp);
+  if (Y_one <= 0.0) error->all(FLERR, "Incorrect args for pair coefficients: Y must be > 0");
+  if (gamma_n_one < 0.0 || gamma_s_one < 0.0)
+    error->all(FLERR, "Incorrect args for pair coefficients: gamma_n, gamma_s must be >= 0");
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      Y[i][j] = Y_one;
+      gamma_n[i][j] = gamma_n_one;
+      gamma_s[i][j] = gamma_s_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairHertzLattice::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Pair style hertz/lattice requires atom attributes radius and rmass "
+                      "(atom_style sphere)");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Pair style hertz/lattice requires ghost atoms store velocity: "
+                      "use comm_modify vel yes");
+  if (atom->tag_enable == 0) error->all(FLERR, "Pair style hertz/lattice requires atom IDs");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair style hertz/lattice requires an atom map: "
+                      "use atom_modify map array (or map yes) before the box is created");
+
+  // the ghost cutoff 2 (1 + tolerance) maxrad covers every pair that can be
+  // bonded at set-up and every pair that can touch
+  double maxrad_one = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) maxrad_one = std::max(maxrad_one, atom->radius[i]);
+  MPI_Allreduce(&maxrad_one, &maxrad, 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // after read_restart, a fix with this ID and style gets its restart data
+  if (modify->find_fix(FIX_ID) < 0) modify->add_fix(fmt::format("{} all LATTICE_BONDS", FIX_ID));
+  fix_bonds = dynamic_cast<FixLatticeBonds *>(modify->fix[modify->find_fix(FIX_ID)]);
+  if (!fix_bonds) error->all(FLERR, "Fix ID {} is reserved for pair style hertz/lattice", FIX_ID);
+
+  damping = 0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && (gamma_n[i][j] > 0.0 || gamma_s[i][j] > 0.0)) damping = 1;
+
+  // coefficients or atoms may have changed since the last run
+  bonds_ncalls = -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairHertzLattice::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair hertz/lattice: pair_coeff {} {} is not set (no mixing)", i, j);
+  Y[j][i] = Y[i][j];
+  gamma_n[j][i] = gamma_n[i][j];
+  gamma_s[j][i] = gamma_s[i][j];
+  return 2.0 * (1.0 + tolerance) * maxrad;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairHertzLattice::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&Y[i][j], sizeof(double), 1, fp);
+        fwrite(&gamma_n[i][j], sizeof(double), 1, fp);
+        fwrite(&gamma_s[i][j], sizeof(double), 1, fp);
+      }
+    }
+}
+
+void PairHertzLattice::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) {
+          utils::sfread(FLERR, &Y[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &gamma_n[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &gamma_s[i][j], sizeof(double), 1, fp, nullptr, error);
+        }
+        MPI_Bcast(&Y[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&gamma_n[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&gamma_s[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairHertzLattice::write_restart_settings(FILE *fp)
+{
+  fwrite(&tolerance, sizeof(double), 1, fp);
+  fwrite(&unbonded_error, sizeof(int), 1, fp);
+  fwrite(&check_every, sizeof(int), 1, fp);
+}
+
+void PairHertzLattice::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &tolerance, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &unbonded_error, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &check_every, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&tolerance, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&unbonded_error, 1, MPI_INT, 0, world);
+  MPI_Bcast(&check_every, 1, MPI_INT, 0, world);
+}
+
+/* ----------------------------------------------------------------------
+   force of a bonded, touching pair: fforce is its normal part / r, svector
+   the full force on i (fx, fy, fz); zero for non-bonded pairs
+------------------------------------------------------------------------- */
+
+double PairHertzLattice::single(int i, int j, int itype, int jtype, double rsq,
+                                double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  svector[0] = svector[1] = svector[2] = 0.0;
+  if (!fix_bonds || !fix_bonds->has_partner(i, atom->tag[j])) return 0.0;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *radius = atom->radius;
+  const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+  const double meff = effective_mass(atom->rmass[i], atom->rmass[j]);
+  const double g = hertz_stiffness(Y[itype][jtype], radius[i], radius[j]);
+  const double d = hertz_contact<true>(del, rsq, radius[i] + radius[j], g,
+                                       gamma_n[itype][jtype] * meff,
+                                       gamma_s[itype][jtype] * meff, vij, svector);
+  if (d == 0.0) return 0.0;
+  fforce = (svector[0] * del[0] + svector[1] * del[1] + svector[2] * del[2]) / rsq;
+  return hertz_energy(g, d);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairHertzLattice::memory_usage()
+{
+  return Pair::memory_usage() + static_cast<double>(bonds.capacity()) * sizeof(Bond);
+}

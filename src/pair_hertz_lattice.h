@@ -1,0 +1,69 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: Hertz contacts with viscous dissipation over a bond topology
+   that is frozen at the start of the first run (Melin, PRE 49, 2353).
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(hertz/lattice,PairHertzLattice);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_HERTZ_LATTICE_H
+#define LMP_PAIR_HERTZ_LATTICE_H
+
+#include "pair.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairHertzLattice : public Pair {
+ public:
+  // ID of the internal fix that stores the topology
+  static constexpr const char *FIX_ID = "HERTZ_LATTICE_BONDS";
+
+  PairHertzLattice(class LAMMPS *);
+  ~PairHertzLattice() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  double memory_usage() override;
+
+ protected:
+  double tolerance;    // bond if r < (1 + tolerance) (Ri + Rj) at set-up
+  int unbonded_error;  // 1: a non-bonded contact is an error, 0: a warning
+  int check_every;     // steps between non-bonded contact checks, 0 = never
+  double **Y, **gamma_n, **gamma_s;
+  int damping;      // 1 if any gamma > 0: selects the dissipative kernel
+  double maxrad;    // largest atom radius, sets the ghost cutoff
+  class FixLatticeBonds *fix_bonds;
+
+  // bonds this proc computes, with the per-pair constants of the force law;
+  // valid for one neighbor build (local indices change at reneighboring)
+  struct Bond {
+    int i, j;
+    double g, cn, cs;    // Y sqrt(Reff), gamma_n m_eff, gamma_s m_eff
+  };
+  std::vector<Bond> bonds;
+  bigint bonds_ncalls;    // neighbor->ncalls when bonds was built
+
+  void allocate();
+  void build_topology();
+  void check_unbonded();
+  void build_bond_list();
+  template <class Visit> void for_each_close_pair(double cut, Visit visit);
+  template <int EVFLAG, int DAMP, int NEWTON_PAIR> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
