@@ -153,10 +153,15 @@ template <class Visit> void PairHertzLattice::for_each_close_pair(double cut, Vi
       hi[k] = std::max(hi[k], x[i][k]);
     }
 
+  // bins at least cut wide; a flat extent (z in 2D) is a single bin
   int nbin[3];
-  for (int k = 0; k < 3; ++k) nbin[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cut));
+  double binv[3];
+  for (int k = 0; k < 3; ++k) {
+    nbin[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cut));
+    binv[k] = nbin[k] > 1 ? nbin[k] / (hi[k] - lo[k]) : 0.0;
+  }
   auto bin_of = [&](int i, int k) {
-    return std::min(nbin[k] - 1, static_cast<int>((x[i][k] - lo[k]) / (hi[k] - lo[k]) * nbin[k]));
+    return std::min(nbin[k] - 1, static_cast<int>((x[i][k] - lo[k]) * binv[k]));
   };
 
   // linked lists of the atoms in each bin

@@ -1,0 +1,211 @@
+// pair_style hertz/lattice inside LAMMPS: analytic Hertz collision, stock
+// pair granular agreement, newton on/off, energy/virial tallies, single().
+// Runs serial and under mpirun -np 2 (every check holds on any rank count).
+
+#include "lammps_fixture.h"
+
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+using namespace granwave_test;
+
+namespace {
+
+const std::string decks = GRANWAVE_DECKS;
+
+// the lattice scene of tests/decks with the given pair style commands
+std::string scene(const std::string &pair, const std::string &newton = "on",
+                  const std::string &falling = "delete")
+{
+  return "variable newton index " + newton + "\nvariable falling index " + falling +
+      "\nvariable decks index " + decks + "\ninclude " + decks + "/hertz_lattice_scene.lmp\n" +
+      pair;
+}
+
+const std::string ours = "include " + decks + "/hertz_lattice_ours.lmp\n";
+// the same force law in stock LAMMPS (see doc/pair_hertz_lattice.rst)
+const std::string stock = "pair_style granular\n"
+                          "pair_coeff * * hertz 1e8 2e4 damping mass_velocity "
+                          "tangential linear_nohistory 0.5 1e30\n";
+
+// max |a - b| over max |b|
+double rel_to_max(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double diff = 0.0, scale = 0.0;
+  for (size_t i = 0; i < b.size(); ++i) {
+    diff = std::fmax(diff, std::fabs(a[i] - b[i]));
+    scale = std::fmax(scale, std::fabs(b[i]));
+  }
+  return diff / scale;
+}
+
+struct State {
+  std::vector<double> x, v, f;
+  double pe, pxx, pyy, pxy;
+};
+
+State run_scene(const std::string &setup, const std::string &steps)
+{
+  LAMMPS_NS::LAMMPS *lmp = make_lammps();
+  commands(lmp, setup + "fix 1 all nve\n" + "thermo_style custom step pe pxx pyy pxy\n" + steps);
+  State s{gather(lmp, "x"), gather(lmp, "v"), gather(lmp, "f"), evaluate(lmp, "pe"),
+          evaluate(lmp, "pxx"), evaluate(lmp, "pyy"), evaluate(lmp, "pxy")};
+  delete lmp;
+  return s;
+}
+
+}    // namespace
+
+// Forces and virial equal stock pair granular with the equivalent coefficients.
+TEST(PairHertzLattice, ForcesEqualStockGranular)
+{
+  const State a = run_scene(scene(ours), "run 0");
+  const State b = run_scene(scene(stock), "run 0");
+  const double df = rel_to_max(a.f, b.f);
+  if (comm_rank() == 0) std::printf("forces vs stock granular: max rel diff %.3g\n", df);
+  EXPECT_LT(df, 1e-12);
+  EXPECT_NEAR(a.pxx, b.pxx, 1e-12 * std::fabs(b.pxx));
+  EXPECT_NEAR(a.pyy, b.pyy, 1e-12 * std::fabs(b.pyy));
+  EXPECT_NEAR(a.pxy, b.pxy, 1e-12 * std::fabs(b.pxx));
+}
+
+// With fix nve for both, trajectories with damping, gravity and contacts that
+// open and close stay equal over 400 steps.
+TEST(PairHertzLattice, TrajectoryEqualsStockGranular)
+{
+  const State a = run_scene(scene(ours), "run 400");
+  const State b = run_scene(scene(stock), "run 400");
+  const double dx = rel_to_max(a.x, b.x), dv = rel_to_max(a.v, b.v);
+  if (comm_rank() == 0)
+    std::printf("400 steps vs stock granular: max rel diff x %.3g v %.3g\n", dx, dv);
+  EXPECT_LT(dx, 1e-13);
+  EXPECT_LT(dv, 1e-9);
+}
+
+// newton_pair on (each bond once, ghost forces reverse-communicated) and off
+// (bonds to ghosts from both sides) give the same run.
+TEST(PairHertzLattice, NewtonOnEqualsOff)
+{
+  const State a = run_scene(scene(ours, "on", "keep"), "run 400");
+  const State b = run_scene(scene(ours, "off", "keep"), "run 400");
+  const double dx = rel_to_max(a.x, b.x), dv = rel_to_max(a.v, b.v);
+  if (comm_rank() == 0) std::printf("newton on vs off: max rel diff x %.3g v %.3g\n", dx, dv);
+  EXPECT_LT(dx, 1e-14);
+  EXPECT_LT(dv, 1e-10);
+  EXPECT_NEAR(a.pe, b.pe, 1e-12 * b.pe);
+  EXPECT_NEAR(a.pxx, b.pxx, 1e-12 * std::fabs(b.pxx));
+}
+
+// Per-atom energy and stress sum to the global tallies, with newton on and
+// off; compute pair/local (single()) reports the same energy, and 0 for the
+// non-bonded sphere that has fallen into the surface.
+TEST(PairHertzLattice, PerAtomTalliesAndSingle)
+{
+  for (const std::string newton : {"on", "off"}) {
+    LAMMPS_NS::LAMMPS *lmp = make_lammps();
+    commands(lmp, scene(ours, newton, "keep") +
+                 "fix 1 all nve\n"
+                 "run 130\n"    // the falling sphere now overlaps a surface sphere
+                 "compute pea all pe/atom pair\n"
+                 "compute sa all stress/atom NULL pair\n"
+                 "compute pv all pressure NULL pair\n"
+                 "compute pl all pair/local eng force p1 p2 p3\n"
+                 "compute sums all reduce sum c_pea c_sa[1] c_sa[2] c_sa[4]\n"
+                 "compute lsum all reduce sum c_pl[1]\n"
+                 "compute fall falling reduce sum c_pea\n"
+                 "variable area equal lx*ly\n"
+                 "thermo_style custom step pe c_sums[1] c_lsum c_pv[1] c_sums[2] c_fall\n"
+                 "run 0\n");
+    const double pe = evaluate(lmp, "pe");
+    const double area = evaluate(lmp, "v_area");
+    EXPECT_GT(pe, 0.0);
+    EXPECT_NEAR(evaluate(lmp, "c_sums[1]"), pe, 1e-13 * pe) << newton;
+    EXPECT_NEAR(evaluate(lmp, "c_lsum"), pe, 1e-13 * pe) << newton;
+    for (const auto &[sum, p] : {std::pair<std::string, std::string>{"c_sums[2]", "c_pv[1]"},
+                                 {"c_sums[3]", "c_pv[2]"},
+                                 {"c_sums[4]", "c_pv[4]"}}) {
+      const double ref = -evaluate(lmp, p) * area;
+      EXPECT_NEAR(evaluate(lmp, sum), ref, 1e-12 * std::fabs(evaluate(lmp, "c_pv[1]") * area))
+          << newton << " " << sum;
+    }
+    // the unbonded sphere has no contact energy although it overlaps
+    EXPECT_EQ(evaluate(lmp, "c_fall"), 0.0);
+    // ... (sphere 74 is the one below it; every radius sum is >= 1.0e-3 m)
+    EXPECT_LT(evaluate(lmp, "y[81]-y[74]"), 1.0e-3);
+    delete lmp;
+  }
+}
+
+// Head-on collision of two equal spheres without damping against Hertz's
+// solution: maximum overlap, contact time, restitution 1.
+TEST(PairHertzLattice, HeadOnCollisionIsHertzian)
+{
+  const double R = 5e-4, m = 1.3e-6, Y = 1e8, v = 0.1;
+  const double meff = 0.5 * m, g = Y * std::sqrt(0.5 * R);
+  const double dmax = std::pow(5.0 * meff * v * v / (4.0 * g), 0.4);
+  const double tc = 2.9432753 * std::pow(5.0 * meff / (4.0 * g), 0.4) * std::pow(v, -0.2);
+  const double dt = tc / 4000.0;
+  const double gap = 2e-6;
+  const int nsteps = static_cast<int>((gap / v + 1.1 * tc) / dt);
+  const std::string file = "hertz_collision_" + std::to_string(comm_size()) + ".txt";
+
+  LAMMPS_NS::LAMMPS *lmp = make_lammps();
+  commands(lmp, fmt::format("units si\n"
+                            "atom_style sphere\n"
+                            "atom_modify map array\n"
+                            "comm_modify vel yes\n"
+                            "region box block -0.004 0.004 -0.002 0.002 -0.002 0.002\n"
+                            "create_box 1 box\n"
+                            "create_atoms 1 single {0} 0 0 units box\n"
+                            "create_atoms 1 single {1} 0 0 units box\n"
+                            "set group all diameter {2}\n"
+                            "set group all mass {3}\n"
+                            "velocity all set {4} 0 0 units box\n"
+                            "group right id 2\n"
+                            "velocity right set {5} 0 0 units box\n"
+                            "pair_style hertz/lattice\n"
+                            "pair_coeff * * {6} 0 0\n"
+                            "fix 1 all nve\n"
+                            "timestep {7:.17g}\n"
+                            "variable d equal {8:.17g}-(x[2]-x[1])\n"
+                            "fix out all print 1 \"${{d}}\" file {9} screen no\n"
+                            "thermo 0\n"
+                            "run {10}\n",
+                            -R - 0.5 * gap, R + 0.5 * gap, 2 * R, m, 0.5 * v, -0.5 * v, Y, dt,
+                            2 * R, file, nsteps));
+  const double restitution = evaluate(lmp, "(vx[2]-vx[1])") / v;
+  delete lmp;
+
+  std::vector<double> d;
+  {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);    // header
+    for (double value; in >> value;) d.push_back(value);
+  }
+  ASSERT_EQ(static_cast<int>(d.size()), nsteps + 1);
+  // onset and end of contact: linear interpolation of d through 0
+  size_t on = 0, off = 0, top = 0;
+  for (size_t n = 1; n < d.size(); ++n) {
+    if (d[n - 1] <= 0.0 && d[n] > 0.0) on = n;
+    if (d[n - 1] > 0.0 && d[n] <= 0.0) off = n;
+    if (d[n] > d[top]) top = n;
+  }
+  ASSERT_GT(on, 0u);
+  ASSERT_GT(off, on);
+  auto zero = [&](size_t n) { return (n - 1) + d[n - 1] / (d[n - 1] - d[n]); };
+  const double tc_sim = (zero(off) - zero(on)) * dt;
+  // maximum: vertex of the parabola through the three samples around it
+  const double a = d[top - 1], b = d[top], c = d[top + 1];
+  const double dmax_sim = b + 0.125 * (a - c) * (a - c) / (2 * b - a - c);
+  if (comm_rank() == 0)
+    std::printf("collision: rel err dmax %.3g, contact time %.3g, restitution - 1 = %.3g\n",
+                dmax_sim / dmax - 1, tc_sim / tc - 1, restitution - 1);
+  EXPECT_NEAR(dmax_sim / dmax, 1.0, 1e-6);
+  EXPECT_NEAR(tc_sim / tc, 1.0, 1e-6);
+  EXPECT_NEAR(restitution, 1.0, 1e-6);
+}
