@@ -86,6 +86,43 @@ TEST(PairHertzLattice, TrajectoryEqualsStockGranular)
   EXPECT_LT(dv, 1e-9);
 }
 
+// 3D: a perturbed, periodic fcc packing (12 bonds per sphere) with random
+// velocities, where the tangential force is the full tangential part of vij.
+TEST(PairHertzLattice, Fcc3DEqualsStockGranular)
+{
+  const std::string fcc = "units si\n"
+                          "boundary p p p\n"
+                          "atom_style sphere\n"
+                          "atom_modify map array sort 0 0\n"
+                          "comm_modify vel yes\n"
+                          "lattice fcc 1.4128e-3\n"    // nearest neighbours 0.999 mm
+                          "region box block 0 3 0 3 0 3\n"
+                          "create_box 1 box\n"
+                          "create_atoms 1 box\n"
+                          "variable d atom 1e-3*(1+0.002*sin(78.233*id))\n"
+                          "variable vx atom 0.01*sin(12.9898*id)\n"
+                          "variable vy atom 0.01*sin(4.1414*id)\n"
+                          "variable vz atom 0.01*sin(7.7777*id)\n"
+                          "set group all diameter v_d\n"
+                          "set group all density 2500\n"
+                          "displace_atoms all random 5e-7 5e-7 5e-7 2674 units box\n"
+                          "velocity all set v_vx v_vy v_vz units box\n"
+                          "timestep 5e-7\n"
+                          "neighbor 0.0002 bin\n";
+  const State a0 = run_scene(fcc + ours, "run 0");
+  const State b0 = run_scene(fcc + stock, "run 0");
+  const State a = run_scene(fcc + ours, "run 300");
+  const State b = run_scene(fcc + stock, "run 300");
+  const double df = rel_to_max(a0.f, b0.f), dx = rel_to_max(a.x, b.x), dv = rel_to_max(a.v, b.v);
+  if (comm_rank() == 0)
+    std::printf("3D fcc vs stock granular: forces %.3g; after 300 steps x %.3g v %.3g\n", df, dx,
+                dv);
+  EXPECT_LT(df, 1e-12);
+  EXPECT_LT(dx, 1e-13);
+  EXPECT_LT(dv, 1e-9);
+  EXPECT_NEAR(a0.pxy, b0.pxy, 1e-12 * std::fabs(b0.pxx));
+}
+
 // newton_pair on (each bond once, ghost forces reverse-communicated) and off
 // (bonds to ghosts from both sides) give the same run.
 TEST(PairHertzLattice, NewtonOnEqualsOff)
