@@ -75,23 +75,14 @@ void PairHertzLattice::compute(int eflag, int vflag)
 
   if (neighbor->ncalls != bonds_ncalls) build_bond_list();
 
-  if (evflag) {
-    if (damping) {
-      if (force->newton_pair) eval<1, 1, 1>();
-      else eval<1, 1, 0>();
-    } else {
-      if (force->newton_pair) eval<1, 0, 1>();
-      else eval<1, 0, 0>();
-    }
-  } else {
-    if (damping) {
-      if (force->newton_pair) eval<0, 1, 1>();
-      else eval<0, 1, 0>();
-    } else {
-      if (force->newton_pair) eval<0, 0, 1>();
-      else eval<0, 0, 0>();
-    }
-  }
+  // the loop compiled for what this step needs: tallies, damping, newton
+  using Eval = void (PairHertzLattice::*)();
+  static constexpr Eval eval_for[2][2][2] = {
+      {{&PairHertzLattice::eval<0, 0, 0>, &PairHertzLattice::eval<0, 0, 1>},
+       {&PairHertzLattice::eval<0, 1, 0>, &PairHertzLattice::eval<0, 1, 1>}},
+      {{&PairHertzLattice::eval<1, 0, 0>, &PairHertzLattice::eval<1, 0, 1>},
+       {&PairHertzLattice::eval<1, 1, 0>, &PairHertzLattice::eval<1, 1, 1>}}};
+  (this->*eval_for[evflag ? 1 : 0][damping][force->newton_pair ? 1 : 0])();
 }
 
 /* ---------------------------------------------------------------------- */

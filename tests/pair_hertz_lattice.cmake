@@ -15,41 +15,33 @@ foreach(mode mpi restart)
   set_tests_properties(pair_hertz_lattice_${mode} PROPERTIES PROCESSORS 2)
 endforeach()
 
-# bad input, each a clear ERROR
-set(bad hertz_lattice_bad.lmp)
-set(nolog -log none)    # keep tests/decks clean
-granwave_error_test(pair_hertz_lattice_coeff_missing ${bad} "Incorrect args for pair coeff"
-                    -var coeffs "* * 1e8 2e4" ${nolog})
-granwave_error_test(pair_hertz_lattice_coeff_extra ${bad} "Incorrect args for pair coeff"
-                    -var coeffs "* * 1e8 2e4 1e4 1" ${nolog})
-granwave_error_test(pair_hertz_lattice_negative_Y ${bad} "Y must be > 0"
-                    -var coeffs "* * -1e8 2e4 1e4" ${nolog})
-granwave_error_test(pair_hertz_lattice_negative_gamma_n ${bad} "gamma_n, gamma_s must be >= 0"
-                    -var coeffs "* * 1e8 -2e4 1e4" ${nolog})
-granwave_error_test(pair_hertz_lattice_negative_gamma_s ${bad} "gamma_n, gamma_s must be >= 0"
-                    -var coeffs "* * 1e8 2e4 -1e4" ${nolog})
-granwave_error_test(pair_hertz_lattice_unknown_keyword ${bad}
-                    "Unknown pair_style hertz/lattice keyword: cutoff" -var pairopts "cutoff 1" ${nolog})
-granwave_error_test(pair_hertz_lattice_missing_value ${bad} "missing value for tolerance"
-                    -var pairopts "tolerance" ${nolog})
-granwave_error_test(pair_hertz_lattice_negative_tolerance ${bad} "tolerance -0.1: must be >= 0"
-                    -var pairopts "tolerance -0.1" ${nolog})
-granwave_error_test(pair_hertz_lattice_bad_tolerance ${bad} "Expected floating point"
-                    -var pairopts "tolerance abc" ${nolog})
-granwave_error_test(pair_hertz_lattice_bad_unbonded ${bad} "unbonded stop: must be warn or error"
-                    -var pairopts "unbonded stop" ${nolog})
-granwave_error_test(pair_hertz_lattice_negative_check ${bad} "check -5: must be >= 0"
-                    -var pairopts "check -5" ${nolog})
-granwave_error_test(pair_hertz_lattice_atomic ${bad} "requires atom attributes radius and rmass"
-                    -var atomstyle atomic -var attrs "mass 1 1.3e-6" ${nolog})
-granwave_error_test(pair_hertz_lattice_no_ghost_velocity ${bad} "use comm_modify vel yes"
-                    -var ghostvel no ${nolog})
-granwave_error_test(pair_hertz_lattice_no_atom_map ${bad} "requires an atom map"
-                    -var atommap "atom_modify sort 0 0" ${nolog})
-granwave_error_test(pair_hertz_lattice_too_many_partners ${bad} "more than 12 partners"
-                    -var pairopts "tolerance 1.5" ${nolog})
+# bad input, each a clear ERROR: the small deck with one index variable changed
+function(hertz_lattice_bad name regex)
+  granwave_error_test(pair_hertz_lattice_${name} hertz_lattice_bad.lmp "${regex}" ${ARGN}
+                      -log none)
+endfunction()
+hertz_lattice_bad(coeff_missing "Incorrect args for pair coeff" -var coeffs "* * 1e8 2e4")
+hertz_lattice_bad(coeff_extra "Incorrect args for pair coeff" -var coeffs "* * 1e8 2e4 1e4 1")
+hertz_lattice_bad(negative_Y "Y must be > 0" -var coeffs "* * -1e8 2e4 1e4")
+hertz_lattice_bad(negative_gamma_n "gamma_n, gamma_s must be >= 0" -var coeffs "* * 1e8 -2 1")
+hertz_lattice_bad(negative_gamma_s "gamma_n, gamma_s must be >= 0" -var coeffs "* * 1e8 2 -1")
+hertz_lattice_bad(unknown_keyword "Unknown pair_style hertz/lattice keyword: cutoff"
+                  -var pairopts "cutoff 1")
+hertz_lattice_bad(missing_value "missing value for tolerance" -var pairopts "tolerance")
+hertz_lattice_bad(negative_tolerance "tolerance -0.1: must be >= 0"
+                  -var pairopts "tolerance -0.1")
+hertz_lattice_bad(bad_tolerance "Expected floating point" -var pairopts "tolerance abc")
+hertz_lattice_bad(bad_unbonded "unbonded stop: must be warn or error"
+                  -var pairopts "unbonded stop")
+hertz_lattice_bad(negative_check "check -5: must be >= 0" -var pairopts "check -5")
+hertz_lattice_bad(atomic "requires atom attributes radius and rmass"
+                  -var atomstyle atomic -var attrs "mass 1 1.3e-6")
+hertz_lattice_bad(no_ghost_velocity "use comm_modify vel yes" -var ghostvel no)
+hertz_lattice_bad(no_atom_map "requires an atom map" -var atommap "atom_modify sort 0 0")
+hertz_lattice_bad(too_many_partners "more than 12 partners" -var pairopts "tolerance 1.5")
+
 # the falling sphere of the test lattice touches an unbonded one at step 120
 granwave_error_test(pair_hertz_lattice_unbonded_error hertz_lattice_run.lmp
                     "1 non-bonded pairs in contact at step 120"
                     -var decks . -var out unbonded_error -var n1 200
-                    -var pairopts "unbonded error check 10" ${nolog})
+                    -var pairopts "unbonded error check 10" -log none)
