@@ -15,7 +15,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 FixLatticeBonds::FixLatticeBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), built(0), npartner(nullptr), partner(nullptr)
+    Fix(lmp, narg, arg), built(0), npartner(nullptr), partner(nullptr), nmax_grown(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix LATTICE_BONDS command");
 
@@ -75,10 +75,14 @@ bool FixLatticeBonds::has_partner(int i, tagint jtag) const
 
 /* ---------------------------------------------------------------------- */
 
+// new slots start without bonds: atoms may migrate or be written to a
+// restart file before the topology is built
 void FixLatticeBonds::grow_arrays(int nmax)
 {
   memory->grow(npartner, nmax, "lattice/bonds:npartner");
   memory->grow(partner, nmax, MAXPARTNER, "lattice/bonds:partner");
+  for (int i = nmax_grown; i < nmax; i++) npartner[i] = 0;
+  nmax_grown = nmax;
 }
 
 void FixLatticeBonds::copy_arrays(int i, int j, int /*delflag*/)

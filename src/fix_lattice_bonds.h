@@ -46,6 +46,9 @@ class FixLatticeBonds : public Fix {
   int built;            // 1 once the topology is frozen
   int *npartner;        // number of bonded partners of each owned atom
   tagint **partner;     // their atom IDs
+
+ private:
+  int nmax_grown;    // slots allocated so far
 };
 
 }    // namespace LAMMPS_NS

@@ -38,6 +38,12 @@ def rel(a, b):
     return np.max(np.abs(a - b)) / np.max(np.abs(b))
 
 
+def same(a, b):
+    """per-atom state bitwise equal; energies are sums over atoms whose order
+    (atom sorting) may differ, so equal to round-off"""
+    return np.array_equal(a[0], b[0]) and rel(a[1], b[1]) < 1e-14
+
+
 def warning_steps(log):
     return [(int(n), int(s)) for n, s in
             re.findall(r"WARNING: Pair hertz/lattice: (\d+) non-bonded pairs in contact at step (\d+)", log)]
@@ -59,16 +65,14 @@ with tempfile.TemporaryDirectory() as tmp:
         run(tmp, "first", "hertz_lattice_run.lmp", ["-var", "n1", "100"] + UNDAMPED)
         cont = run(tmp, "cont", "hertz_lattice_restarted.lmp",
                    ["-var", "n1", "100", "-var", "restart", os.path.join(tmp, "first.restart")])
-        assert np.array_equal(cont[0], full[0]) and np.array_equal(cont[1], full[1]), \
-            "undamped restart differs from run 200"
+        assert same(cont, full), "undamped restart differs from run 200"
         # with damping, fix nve's set-up force uses v(n) instead of v(n-1/2),
         # so the reference is run 100 + run 100 in one process
         full = run(tmp, "dfull", "hertz_lattice_run.lmp", ["-var", "n1", "100", "-var", "n2", "100"])
         run(tmp, "dfirst", "hertz_lattice_run.lmp", ["-var", "n1", "100"])
         restart = ["-var", "n1", "100", "-var", "restart", os.path.join(tmp, "dfirst.restart")]
         cont = run(tmp, "dcont", "hertz_lattice_restarted.lmp", restart)
-        assert np.array_equal(cont[0], full[0]) and np.array_equal(cont[1], full[1]), \
-            "damped restart differs from run 100 + run 100"
+        assert same(cont, full), "damped restart differs from run 100 + run 100"
         # frozen topology: no new bonds after the restart, the falling sphere
         # keeps touching its unbonded neighbour (one warning every 10 steps)
         assert "hertz/lattice: froze" in full[2] and "hertz/lattice: froze" not in cont[2]
@@ -78,7 +82,7 @@ with tempfile.TemporaryDirectory() as tmp:
         dx, dv = rel(np2[0][:, 1:3], full[0][:, 1:3]), rel(np2[0][:, 3:5], full[0][:, 3:5])
         print("restart read on 2 ranks vs serial: rel diff x %.3g v %.3g" % (dx, dv))
         assert dx < 1e-14 and dv < 1e-13
-        print("restart continuation: bitwise identical (serial)")
+        print("restart continuation: per-atom state bitwise identical (serial)")
     else:
         sys.exit("unknown mode " + mode)
 print("PASS")
