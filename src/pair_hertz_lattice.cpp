@@ -35,13 +35,12 @@ using granwave::hertz_stiffness;
 
 PairHertzLattice::PairHertzLattice(LAMMPS *lmp) :
     Pair(lmp), tolerance(0.05), unbonded_error(0), check_every(1000), Y(nullptr),
-    gamma_n(nullptr), gamma_s(nullptr), damping(0), maxrad(0.0), fix_bonds(nullptr), bonds_ncalls(-1)
+    gamma_n(nullptr), gamma_s(nullptr), damping(0), maxrad(0.0), fix_bonds(nullptr),
+    bonds_ncalls(-1)
 {
   single_enable = 1;
   restartinfo = 1;
   finitecutflag = 1;
-  // the tangential force is not central: tally the virial pair by pair
-  no_virial_fdotr_compute = 1;
   single_extra = 3;
   svector = new double[single_extra];
 }
@@ -83,6 +82,8 @@ void PairHertzLattice::compute(int eflag, int vflag)
       {{&PairHertzLattice::eval<1, 0, 0>, &PairHertzLattice::eval<1, 0, 1>},
        {&PairHertzLattice::eval<1, 1, 0>, &PairHertzLattice::eval<1, 1, 1>}}};
   (this->*eval_for[evflag ? 1 : 0][damping][force->newton_pair ? 1 : 0])();
+
+  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -117,6 +118,7 @@ template <int EVFLAG, int DAMP, int NEWTON_PAIR> void PairHertzLattice::eval()
       f[j][1] -= fij[1];
       f[j][2] -= fij[2];
     }
+    // the tangential force is not central: tally from the force components
     if (EVFLAG)
       ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, eflag_either ? hertz_energy(b.g, d) : 0.0, 0.0,
                    fij[0], fij[1], fij[2], del[0], del[1], del[2]);
