@@ -5,6 +5,7 @@
 #include "lammps_fixture.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -215,8 +216,9 @@ TEST(PairHertzLattice, HeadOnCollisionIsHertzian)
                             -R - 0.5 * gap, R + 0.5 * gap, 2 * R, m, 0.5 * v, -0.5 * v, Y, dt,
                             2 * R, file, nsteps));
   const double restitution = evaluate(lmp, "(vx[2]-vx[1])") / v;
-  delete lmp;
+  delete lmp;    // closes the file (rank 0 writes it)
 
+  MPI_Barrier(MPI_COMM_WORLD);
   std::vector<double> d;
   {
     std::ifstream in(file);
@@ -224,6 +226,8 @@ TEST(PairHertzLattice, HeadOnCollisionIsHertzian)
     std::getline(in, line);    // header
     for (double value; in >> value;) d.push_back(value);
   }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (comm_rank() == 0) std::remove(file.c_str());
   ASSERT_EQ(static_cast<int>(d.size()), nsteps + 1);
   // onset and end of contact: linear interpolation of d through 0
   size_t on = 0, off = 0, top = 0;
