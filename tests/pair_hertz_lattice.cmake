@@ -17,8 +17,7 @@ endforeach()
 
 # bad input, each a clear ERROR: the small deck with one index variable changed
 function(hertz_lattice_bad name regex)
-  granwave_error_test(pair_hertz_lattice_${name} hertz_lattice_bad.lmp "${regex}" ${ARGN}
-                      -log none)
+  granwave_error_test(pair_hertz_lattice_${name} hertz_lattice_bad.lmp "${regex}" ${ARGN})
 endfunction()
 hertz_lattice_bad(coeff_missing "Incorrect args for pair coeff" -var coeffs "* * 1e8 2e4")
 hertz_lattice_bad(coeff_extra "Incorrect args for pair coeff" -var coeffs "* * 1e8 2e4 1e4 1")
@@ -44,4 +43,4 @@ hertz_lattice_bad(too_many_partners "more than 12 partners" -var pairopts "toler
 granwave_error_test(pair_hertz_lattice_unbonded_error hertz_lattice_run.lmp
                     "1 non-bonded pairs in contact at step 120"
                     -var decks . -var out unbonded_error -var n1 200
-                    -var pairopts "unbonded error check 10" -log none)
+                    -var pairopts "unbonded error check 10")
