@@ -2,7 +2,9 @@
 """pair_style hertz/lattice with the launcher, checked against itself:
 
   mpi:     mpirun -np 2 equals serial (positions, velocities, energies) over
-           300 steps of the periodic test lattice, bonds crossing the ranks.
+           300 steps of the periodic test lattice, bonds crossing the ranks,
+           the lattice drifting at 5 m/s so atoms migrate between ranks and
+           through the periodic boundary.
   restart: run 200 equals run 100 + write_restart + read_restart in a new
            process + run 100, also when the restart is read on 2 ranks; the
            topology stays the frozen one (the falling sphere, within the
@@ -51,8 +53,9 @@ def warning_steps(log):
 
 with tempfile.TemporaryDirectory() as tmp:
     if mode == "mpi":
-        ref = run(tmp, "serial", "hertz_lattice_run.lmp", ["-var", "n1", "300"])
-        got = run(tmp, "np2", "hertz_lattice_run.lmp", ["-var", "n1", "300"], nprocs=2)
+        drift = ["-var", "n1", "300", "-var", "drift", "5"]
+        ref = run(tmp, "serial", "hertz_lattice_run.lmp", drift)
+        got = run(tmp, "np2", "hertz_lattice_run.lmp", drift, nprocs=2)
         dx, de = rel(got[0][:, 1:3], ref[0][:, 1:3]), rel(got[1], ref[1])
         dv = rel(got[0][:, 3:5], ref[0][:, 3:5])
         print("np2 vs serial after 300 steps: rel diff x %.3g v %.3g energies %.3g" % (dx, dv, de))
