@@ -4,6 +4,11 @@
 
 #include "lammps_fixture.h"
 
+#include "hertz_kernel.h"
+
+#include "compute.h"
+#include "modify.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -176,6 +181,65 @@ TEST(PairHertzLattice, PerAtomTalliesAndSingle)
     EXPECT_LT(evaluate(lmp, "y[81]-y[74]"), 1.0e-3);
     delete lmp;
   }
+}
+
+// compute pair/local through single(): a bonded touching pair reports the
+// kernel's energy, normal force and force vector; a touching pair that is
+// not bonded (sphere 3, moved in after the topology froze) reports zeros.
+TEST(PairHertzLattice, PairLocalReportsBondForces)
+{
+  const double R = 5e-4, m = 1.3e-6, Y = 1e8, gn = 2e4, gs = 1e4;
+  LAMMPS_NS::LAMMPS *lmp = make_lammps();
+  commands(lmp, fmt::format("units si\n"
+                            "atom_style sphere\n"
+                            "atom_modify map array\n"
+                            "comm_modify vel yes\n"
+                            "region box block -0.004 0.004 -0.004 0.004 -0.004 0.004\n"
+                            "create_box 1 box\n"
+                            "create_atoms 1 single 0 0 0 units box\n"
+                            "create_atoms 1 single 0.99e-3 0.1e-3 0 units box\n"
+                            "create_atoms 1 single -3e-3 0 0 units box\n"
+                            "set group all diameter {}\n"
+                            "set group all mass {}\n"
+                            "set atom 1 vx 0.01 vy 0.02 vz -0.03\n"
+                            "pair_style hertz/lattice\n"
+                            "pair_coeff * * {} {} {}\n"
+                            "run 0\n"
+                            "set atom 3 x -0.995e-3\n"
+                            "compute pl all pair/local dist eng force p1 p2 p3\n"
+                            "run 0\n",
+                            2 * R, m, Y, gn, gs));
+  LAMMPS_NS::Compute *pl = lmp->modify->compute[lmp->modify->find_compute("pl")];
+  pl->compute_local();
+
+  const double del[3] = {-0.99e-3, -0.1e-3, 0.0};    // x1 - x2
+  const double vij[3] = {0.01, 0.02, -0.03};
+  const double rsq = del[0] * del[0] + del[1] * del[1];
+  const double meff = granwave::effective_mass(m, m), g = granwave::hertz_stiffness(Y, R, R);
+  double f[3];
+  const double d = granwave::hertz_contact<true>(del, rsq, 2 * R, g, gn * meff, gs * meff, vij, f);
+  ASSERT_GT(d, 0.0);
+  const double fn = (f[0] * del[0] + f[1] * del[1]) / std::sqrt(rsq);
+
+  double seen[2] = {0.0, 0.0}, seen_all[2];
+  for (int n = 0; n < pl->size_local_rows; ++n) {
+    const double *row = pl->array_local[n];
+    if (std::fabs(row[0] - std::sqrt(rsq)) < 1e-12) {
+      seen[0] += 1.0;
+      EXPECT_NEAR(row[1], granwave::hertz_energy(g, d), 1e-14 * row[1]);
+      EXPECT_NEAR(row[2], fn, 1e-13 * std::fabs(fn));
+      // p1..p3 = force on the pair's first atom: f if that is atom 1, else -f
+      const double sign = row[3] * f[0] > 0.0 ? 1.0 : -1.0;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(row[3 + k], sign * f[k], 1e-13 * std::fabs(fn));
+    } else if (std::fabs(row[0] - 0.995e-3) < 1e-12) {
+      seen[1] += 1.0;
+      for (int k = 1; k < 6; ++k) EXPECT_EQ(row[k], 0.0);
+    }
+  }
+  MPI_Allreduce(seen, seen_all, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(seen_all[0], 1.0);
+  EXPECT_EQ(seen_all[1], 1.0);
+  delete lmp;
 }
 
 // Head-on collision of two equal spheres without damping against Hertz's
