@@ -38,6 +38,14 @@ const std::string stock = "pair_style granular\n"
                           "pair_coeff * * hertz 1e8 2e4 damping mass_velocity "
                           "tangential linear_nohistory 0.5 1e30\n";
 
+// an empty 8 mm cube (SI units) for a few spheres
+const std::string spheres_box = "units si\n"
+                                "atom_style sphere\n"
+                                "atom_modify map array\n"
+                                "comm_modify vel yes\n"
+                                "region box block -0.004 0.004 -0.004 0.004 -0.004 0.004\n"
+                                "create_box 1 box\n";
+
 // max |a - b| over max |b|
 double rel_to_max(const std::vector<double> &a, const std::vector<double> &b)
 {
@@ -190,13 +198,8 @@ TEST(PairHertzLattice, PairLocalReportsBondForces)
 {
   const double R = 5e-4, m = 1.3e-6, Y = 1e8, gn = 2e4, gs = 1e4;
   LAMMPS_NS::LAMMPS *lmp = make_lammps();
-  commands(lmp, fmt::format("units si\n"
-                            "atom_style sphere\n"
-                            "atom_modify map array\n"
-                            "comm_modify vel yes\n"
-                            "region box block -0.004 0.004 -0.004 0.004 -0.004 0.004\n"
-                            "create_box 1 box\n"
-                            "create_atoms 1 single 0 0 0 units box\n"
+  commands(lmp, spheres_box);
+  commands(lmp, fmt::format("create_atoms 1 single 0 0 0 units box\n"
                             "create_atoms 1 single 0.99e-3 0.1e-3 0 units box\n"
                             "create_atoms 1 single -3e-3 0 0 units box\n"
                             "set group all diameter {}\n"
@@ -256,13 +259,8 @@ TEST(PairHertzLattice, HeadOnCollisionIsHertzian)
   const std::string file = "hertz_collision_" + std::to_string(comm_size()) + ".txt";
 
   LAMMPS_NS::LAMMPS *lmp = make_lammps();
-  commands(lmp, fmt::format("units si\n"
-                            "atom_style sphere\n"
-                            "atom_modify map array\n"
-                            "comm_modify vel yes\n"
-                            "region box block -0.004 0.004 -0.002 0.002 -0.002 0.002\n"
-                            "create_box 1 box\n"
-                            "create_atoms 1 single {0} 0 0 units box\n"
+  commands(lmp, spheres_box);
+  commands(lmp, fmt::format("create_atoms 1 single {0} 0 0 units box\n"
                             "create_atoms 1 single {1} 0 0 units box\n"
                             "set group all diameter {2}\n"
                             "set group all mass {3}\n"
