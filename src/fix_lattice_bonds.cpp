@@ -9,7 +9,6 @@
 #include "error.h"
 #include "memory.h"
 
-
 using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
