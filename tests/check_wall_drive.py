@@ -14,9 +14,9 @@ for drive in ("step", "sine"):
         _, full = dc.read_dump(tmp + "/full.dump")
         _, second = dc.read_dump(tmp + "/second.dump")
         _, np2 = dc.read_dump(tmp + "/np2.dump")
-        restart = dc.max_rel_diff(second, full, 1e-3)
-        parallel = dc.max_rel_diff(np2, full, 1e-3)
-        print("%s: restart max rel diff %.3g, np2 vs serial %.3g" % (drive, restart, parallel))
+        restart = dc.scaled_diff(second, full)
+        parallel = dc.scaled_diff(np2, full)
+        print("%s: restart max scaled diff %.3g, np2 vs serial %.3g" % (drive, restart, parallel))
         # atoms come back from a restart file in another order, so force sums
         # differ in the last bits
         assert restart < 1e-13, "restart does not continue the run"

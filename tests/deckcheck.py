@@ -42,6 +42,10 @@ def read_dump(path):
     return columns, data
 
 
-def max_rel_diff(a, b, floor):
-    """Largest |a-b| / (|b| + floor)."""
-    return float(np.max(np.abs(a - b) / (np.abs(b) + floor)))
+def scaled_diff(a, b):
+    """Largest difference of two dumps, per column relative to that column's
+    largest magnitude in b (positions, velocities and forces each on their
+    own scale), over all columns."""
+    scale = np.max(np.abs(b), axis=0)
+    scale[scale == 0.0] = 1.0
+    return float(np.max(np.abs(a - b) / scale))
