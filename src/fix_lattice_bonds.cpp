@@ -21,6 +21,8 @@ FixLatticeBonds::FixLatticeBonds(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
+  // values per atom in pack_exchange: Comm sizes its buffers from this
+  maxexchange = 1 + MAXPARTNER;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);

@@ -72,6 +72,7 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
+  maxexchange = 1;    // values per atom in pack_exchange
   time_depend = 1;
   vector_flag = 1;
   size_vector = 3;
