@@ -89,5 +89,8 @@ void LAMMPS_NS::plugin_register(lammpsplugin_t *plugin, void *ptr)
 
   if (lmp->comm->me == 0 && plugin->handle)
     utils::logmesg(lmp, "Loading plugin: {} by {}\n", plugin->info, plugin->author);
+  // styles entered again after `clear` are listed once
+  for (const auto &s : registered)
+    if (s.style == style && s.name == plugin->name) return;
   registered.push_back({style, plugin->name, plugin->info});
 }

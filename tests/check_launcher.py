@@ -20,7 +20,8 @@ def final_numbers(cmd, logfile):
     assert m, "no FINAL line in log file " + logfile
     assert "FINAL_PE" not in out, "-screen none was ignored"
     assert "variable nsteps index 20" not in log, "-echo log had no effect"
-    return float(m.group(1)), float(m.group(2)), log
+    printed = [line for line in log.splitlines() if line.startswith(("LOOP", "FINAL"))]
+    return float(m.group(1)), float(m.group(2)), log, printed
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -36,4 +37,9 @@ with tempfile.TemporaryDirectory() as tmp:
     print("granwave: pe %.15g ke %.15g" % got[:2])
     # same library, same deck, same flags: bitwise identical
     assert ref[:2] == got[:2], "launcher and lmp disagree"
+    assert ref[3] == got[3], "printed output differs: %s vs %s" % (ref[3], got[3])
+    # the echoed triple-quoted text, then what print wrote: the region of the
+    # & continued line existed, the loop ran twice
+    assert got[3][1] == "LOOP begins: two runs of 20 steps", got[3]
+    assert [line.split()[1] for line in got[3][2:4]] == ["1", "2"], got[3]
 print("PASS")

@@ -12,3 +12,7 @@ add_test(NAME plugin_load_provides_styles
                  ${PROJECT_SOURCE_DIR}/inputs)
 set_tests_properties(plugin_load_provides_styles PROPERTIES
   ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>")
+add_test(NAME launcher_styles_survive_clear
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_clear.py ${PROJECT_SOURCE_DIR}/inputs)
+set_tests_properties(launcher_styles_survive_clear PROPERTIES
+  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>")
