@@ -23,7 +23,7 @@ using granwave::DriveShape;
 /* ---------------------------------------------------------------------- */
 
 FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), omega(0.0), xorigin(nullptr)
+    Fix(lmp, narg, arg), omega(0.0), xorigin(nullptr), u_imposed(0.0), u_before_setup(0.0)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix wall/drive command: expected DIM step A or DIM sine A FREQ");
 
@@ -147,6 +147,7 @@ double FixWallDrive::drive_time() const
 void FixWallDrive::impose(double t, bool derivatives)
 {
   const granwave::DriveState s = granwave::drive_state(shape, amplitude, omega, t);
+  u_imposed = s.d[0];
   double **x = atom->x;
   double **v = atom->v;
   int *mask = atom->mask;
@@ -168,6 +169,7 @@ void FixWallDrive::impose(double t, bool derivatives)
 
 void FixWallDrive::setup_pre_exchange()
 {
+  u_before_setup = u_imposed;
   impose(drive_time(), false);
 }
 
@@ -222,6 +224,8 @@ void FixWallDrive::restart(char *buf)
   clock = reinterpret_cast<double *>(buf)[0];
   clock_step = update->ntimestep;
   clock_dt = update->dt;
+  // the restarted atoms sit where the drive had put them
+  u_imposed = granwave::drive_state(shape, amplitude, omega, clock).d[0];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -27,6 +27,9 @@ class FixWallDrive : public Fix {
   void end_of_step() override;
   double compute_vector(int) override;
   int driven_dim() const { return dim; }
+  // displacement in place before the latest run's set-up moved the wall to
+  // u(t): a step drive's jump at set-up is u(t) minus this (energy ledger)
+  double displacement_before_setup() const { return u_before_setup; }
 
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -49,6 +52,8 @@ class FixWallDrive : public Fix {
   bigint clock_step;
   double clock_dt;                // timestep size since clock_step
   double *xorigin;                // per-atom reference position x0 of component dim
+  double u_imposed;               // displacement u last imposed on the atoms
+  double u_before_setup;          // u_imposed before the latest set-up
   std::vector<class FixGear5 *> gears;    // integrators whose stored derivatives follow u(t)
 
   void sync_clock();

@@ -4,6 +4,7 @@
 
 #include "granwave_register.h"
 
+#include "fix_energy_ledger.h"
 #include "fix_gear5.h"
 #include "fix_lattice_bonds.h"
 #include "fix_wall_drive.h"
@@ -52,6 +53,9 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
 
   plugin.creator.v1 = &pair_creator<PairHertzLattice>;
   add("pair", "hertz/lattice", "granwave Hertz contacts with dissipation over a frozen bond topology");
+
+  plugin.creator.v2 = &styled_creator<FixEnergyLedger>;
+  add("fix", "energy/ledger", "granwave energy balance: work, dissipation, numerical residual");
 
   plugin.creator.v2 = &styled_creator<FixLatticeBonds>;
   add("fix", "LATTICE_BONDS", "granwave internal: frozen bond topology of pair hertz/lattice");

@@ -37,6 +37,26 @@ class PairHertzLattice : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
 
+  // State of the contacts of this proc's atoms, for the energy ledger and
+  // the stability guard (src/pair_hertz_lattice_contacts.cpp). Sums count
+  // each bond once over all procs; maxima are over this proc's atoms. The
+  // caller reduces across procs, and refreshes ghosts (comm->forward_comm)
+  // if x or v changed since the forces were computed.
+  struct ContactSummary {
+    double elastic;          // sum of (2/5) g d^2.5
+    double dissipation_n;    // normal dissipation rate, sum gamma_n m_eff (u.vij)^2
+    double dissipation_s;    // tangential, sum gamma_s m_eff |vij - (u.vij) u|^2
+    double omega_sq;         // Gershgorin bound of omega_max^2 (stability_kernel.h)
+    double gamma;            // Gershgorin bound of the largest damping rate
+    double omega_contact;    // largest sqrt(k / m_eff) of one loaded contact
+    double overlap;          // largest d / min(Ri, Rj)
+    tagint overlap_tags[2];  // the pair with that overlap
+  };
+  // drive_bits/drive_dims: groups and components of prescribed motion; for
+  // each, drive_force[k] gets the pair force summed over its atoms
+  void contact_summary(ContactSummary &, const std::vector<int> &drive_bits,
+                       const std::vector<int> &drive_dims, double *drive_force) const;
+
  protected:
   double tolerance;    // bond if r < (1 + tolerance) (Ri + Rj) at set-up
   int unbonded_error;  // 1: a non-bonded contact is an error, 0: a warning
