@@ -7,6 +7,7 @@
 #include "fix_energy_ledger.h"
 #include "fix_gear5.h"
 #include "fix_lattice_bonds.h"
+#include "fix_stability_guard.h"
 #include "fix_wall_drive.h"
 #include "pair_hertz_lattice.h"
 
@@ -56,6 +57,9 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
 
   plugin.creator.v2 = &styled_creator<FixEnergyLedger>;
   add("fix", "energy/ledger", "granwave energy balance: work, dissipation, numerical residual");
+
+  plugin.creator.v2 = &styled_creator<FixStabilityGuard>;
+  add("fix", "stability/guard", "granwave time-step advice and guards against a run going bad");
 
   plugin.creator.v2 = &styled_creator<FixLatticeBonds>;
   add("fix", "LATTICE_BONDS", "granwave internal: frozen bond topology of pair hertz/lattice");

@@ -45,6 +45,11 @@ constexpr StabilityLimits GEAR5_LIMITS = {0.8, 0.16};
 // omega dt < 2, gamma dt < 2.
 constexpr StabilityLimits VERLET_LIMITS = {2.0, 2.0};
 
+// accurate time step: omega_max dt <= 0.1, where undamped Gear-5 grows by
+// < 1e-9 per step and velocity Verlet's frequency error (omega dt)^2/24 is
+// 4e-4 (the work-precision report, doc/accuracy.md, checks it on the scenes)
+constexpr double ACCURATE_OMEGA_DT = 0.1;
+
 inline double hertz_tangent_stiffness(double g, double d)
 {
   return d > 0.0 ? 1.5 * g * std::sqrt(d) : 0.0;

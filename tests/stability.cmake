@@ -6,3 +6,27 @@ add_test(NAME fix_energy_ledger
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_energy_ledger.py ${PROJECT_SOURCE_DIR}/inputs)
 set_tests_properties(fix_energy_ledger PROPERTIES PROCESSORS 2
   ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+
+# fix stability/guard: runs that go bad stop with an ERROR naming step, atom, cause
+function(guard_error name regex)
+  granwave_error_test(stability_guard_${name} stability_guard.lmp "${regex}" ${ARGN})
+endfunction()
+guard_error(dt_beyond_limit
+            "energy grows without a source at step 10: .* fastest atom [0-9]+; likely cause: time step 8e-06 too large"
+            -var dt 8e-6)
+guard_error(overlap_dt_beyond_limit
+            "overlap of atoms [0-9]+ and [0-9]+ is 0.1[0-9]* of the smaller radius \\(limit 0.1\\) at step 14; likely cause: time step 8e-06"
+            -var dt 8e-6 -var every 1 -var guardargs "overlap 0.1")
+guard_error(heavy_damping
+            "energy grows without a source at step [0-9]+: .*likely cause: time step 1e-06 too large"
+            -var dt 1e-6 -var gamma_n 1e5 -var gamma_s 1e5)
+guard_error(pulse_half_diameter
+            "overlap of atoms [0-9]+ and [0-9]+ is .* at step 0; dt = 5e-07 is below the stable estimate .*check the load"
+            -var A 5e-4)
+guard_error(unknown_keyword "unknown keyword foo" -var guardargs foo)
+guard_error(no_such_ledger "fix ID nosuch does not exist" -var guardargs "energy nosuch 0.1")
+guard_error(bad_every "N 0: must be > 0" -var every 0)
+add_test(NAME fix_stability_guard
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_stability_guard.py ${PROJECT_SOURCE_DIR}/inputs)
+set_tests_properties(fix_stability_guard PROPERTIES
+  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
