@@ -4,8 +4,10 @@
 
 #include "granwave_register.h"
 
+#include "fix_energy_ledger.h"
 #include "fix_gear5.h"
 #include "fix_lattice_bonds.h"
+#include "fix_stability_guard.h"
 #include "fix_wall_drive.h"
 #include "pair_hertz_lattice.h"
 
@@ -52,6 +54,12 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
 
   plugin.creator.v1 = &pair_creator<PairHertzLattice>;
   add("pair", "hertz/lattice", "granwave Hertz contacts with dissipation over a frozen bond topology");
+
+  plugin.creator.v2 = &styled_creator<FixEnergyLedger>;
+  add("fix", "energy/ledger", "granwave energy balance: work, dissipation, numerical residual");
+
+  plugin.creator.v2 = &styled_creator<FixStabilityGuard>;
+  add("fix", "stability/guard", "granwave time-step advice and guards against a run going bad");
 
   plugin.creator.v2 = &styled_creator<FixLatticeBonds>;
   add("fix", "LATTICE_BONDS", "granwave internal: frozen bond topology of pair hertz/lattice");
