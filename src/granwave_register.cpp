@@ -4,8 +4,12 @@
 
 #include "granwave_register.h"
 
+#include "compute_contact_local.h"
+#include "compute_wave_front.h"
+#include "fix_front_speed.h"
 #include "fix_gear5.h"
 #include "fix_lattice_bonds.h"
+#include "fix_lockin.h"
 #include "fix_wall_drive.h"
 #include "pair_hertz_lattice.h"
 
@@ -55,4 +59,16 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
 
   plugin.creator.v2 = &styled_creator<FixLatticeBonds>;
   add("fix", "LATTICE_BONDS", "granwave internal: frozen bond topology of pair hertz/lattice");
+
+  plugin.creator.v2 = &styled_creator<ComputeWaveFront>;
+  add("compute", "wave/front", "granwave per-layer position of the largest total energy");
+
+  plugin.creator.v2 = &styled_creator<FixFrontSpeed>;
+  add("fix", "front/speed", "granwave per-layer least-squares velocity of the wave front");
+
+  plugin.creator.v2 = &styled_creator<FixLockin>;
+  add("fix", "lockin", "granwave per-atom acceleration amplitude and phase at a drive frequency");
+
+  plugin.creator.v2 = &styled_creator<ComputeContactLocal>;
+  add("compute", "contact/local", "granwave per-bond overlap, force and direction of hertz/lattice");
 }

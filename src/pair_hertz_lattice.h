@@ -36,6 +36,7 @@ class PairHertzLattice : public Pair {
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
  protected:
   double tolerance;    // bond if r < (1 + tolerance) (Ri + Rj) at set-up

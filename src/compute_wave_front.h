@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: compute wave/front, per layer (row of the packing) the x
+   position of the atom of largest total energy, kinetic plus elastic
+   (Melin, PRE 49, 2353 (1994), Sec. III). See doc/compute_wave_front.rst.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_COMPUTE_WAVE_FRONT_H
+#define LMP_COMPUTE_WAVE_FRONT_H
+
+#include "compute.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeWaveFront : public Compute {
+ public:
+  ComputeWaveFront(class LAMMPS *, int, char **);
+  ~ComputeWaveFront() override;
+  void init() override;
+  void compute_vector() override;
+  double memory_usage() override;
+
+ private:
+  std::string id_pe;        // per-atom elastic energy compute
+  class Compute *pe;
+  int subtract_static;      // 1: energy relative to the first invocation's elastic energy
+  int have_static;          // 1 once the static energy is stored
+  std::string id_store;     // fix property/atom with the per-atom row and static energy
+  std::string name_row, name_static;
+  int index_row, index_static;
+
+  // per row: this proc's best energy and tag, then the global winner
+  std::vector<double> emax, emax_all, xfront;
+  std::vector<tagint> tagmin, tagmin_all;
+
+  void find_store();
+  void assign_rows(double spacing);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,338 @@
+/* ----------------------------------------------------------------------
+   granwave: fix lockin
+
+   Every step from t = start on, each atom's x and y acceleration a is
+   projected on (cos wt, sin wt, 1) and the products are summed; the Gram
+   matrix of the basis is common to all atoms. The sums of a cycle
+   [start + kP, start + (k+1)P) are committed when the first sample of the
+   next cycle arrives, and only committed (whole) cycles enter the output:
+   the least-squares fit a = p0 cos + p1 sin + p2 = A sin(wt + phi) + p2.
+   All sums are per-atom state that migrates, follows sorting and is
+   written to restart files, so a restarted drive continues its lock-in.
+------------------------------------------------------------------------- */
+
+#include "fix_lockin.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), tstart(0.0), accel_fix(nullptr), last_step(-1), cycle(-1), ncycles(0),
+    nsamples(0.0), nsamples_partial(0.0), sums(nullptr), result(nullptr)
+{
+  if (narg < 4) error->all(FLERR, "Illegal fix lockin command: expected FREQ");
+  freq = utils::numeric(FLERR, arg[3], false, lmp);
+  if (freq <= 0.0) error->all(FLERR, "Illegal fix lockin command: FREQ must be > 0");
+  omega = 2.0 * M_PI * freq;
+
+  int iarg = 4;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Illegal fix lockin command: missing value for {}", arg[iarg]);
+    if (strcmp(arg[iarg], "start") == 0) {
+      tstart = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tstart < 0.0) error->all(FLERR, "Illegal fix lockin command: start must be >= 0");
+    } else if (strcmp(arg[iarg], "accel") == 0) {
+      if (strncmp(arg[iarg + 1], "f_", 2) != 0 || !arg[iarg + 1][2])
+        error->all(FLERR, "Illegal fix lockin accel {}: must be f_ID", arg[iarg + 1]);
+      id_accel = &arg[iarg + 1][2];
+    } else
+      error->all(FLERR, "Illegal fix lockin command: unknown keyword {}", arg[iarg]);
+    iarg += 2;
+  }
+
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = NRESULT;
+  peratom_freq = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange = NSUMS;
+
+  gram.setZero();
+  gram_partial.setZero();
+  gram_inverse.setZero();
+  clock.start(0.0, update->ntimestep, update->dt);
+
+  FixLockin::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) FixLockin::set_arrays(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixLockin::~FixLockin()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(sums);
+  memory->destroy(result);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixLockin::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLockin::init()
+{
+  clock.anchor(update->ntimestep, update->dt);
+  if (update->dt * freq > 0.5)
+    error->all(FLERR, "Fix lockin: a drive period of {} s is shorter than two timesteps",
+               1.0 / freq);
+
+  accel_fix = nullptr;
+  if (!id_accel.empty()) {
+    const int ifix = modify->find_fix(id_accel);
+    if (ifix < 0) error->all(FLERR, "Fix lockin: fix {} does not exist", id_accel);
+    accel_fix = modify->fix[ifix];
+    if (!accel_fix->peratom_flag || accel_fix->size_peratom_cols < 2)
+      error->all(FLERR, "Fix lockin: fix {} has no per-atom array with x and y columns",
+                 id_accel);
+    if (accel_fix->peratom_freq != 1)
+      error->all(FLERR, "Fix lockin: fix {} does not update its per-atom array every step",
+                 id_accel);
+  } else if (!atom->rmass_flag && !atom->mass_setflag) {
+    error->all(FLERR, "Fix lockin needs atom masses for a = f/m");
+  }
+}
+
+void FixLockin::reset_dt()
+{
+  clock.anchor(update->ntimestep, update->dt);
+}
+
+/* ----------------------------------------------------------------------
+   the set-up state of the first run is the sample at t = 0; a later run
+   continues from the step its predecessor sampled last
+------------------------------------------------------------------------- */
+
+void FixLockin::setup(int /*vflag*/)
+{
+  if (update->ntimestep != last_step) sample();
+}
+
+void FixLockin::end_of_step()
+{
+  sample();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLockin::sample()
+{
+  const double t = clock.time(update->ntimestep);
+  last_step = update->ntimestep;
+  // a small tolerance puts a sample that falls on a cycle boundary up to
+  // round-off into the cycle it starts
+  const double cycles = (t - tstart) * freq + 1e-9;
+  if (cycles < 0.0) return;
+  const bigint k = static_cast<bigint>(std::floor(cycles));
+  if (cycle >= 0 && k > cycle) commit();
+  cycle = k;
+
+  const Eigen::Vector3d phi = granwave::lockin_basis(omega * t);
+  gram_partial += phi * phi.transpose();
+  nsamples_partial += 1.0;
+
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double **accel = accel_fix ? accel_fix->array_atom : nullptr;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double a[2];
+    if (accel) {
+      a[0] = accel[i][0];
+      a[1] = accel[i][1];
+    } else {
+      const double fm = force->ftm2v / (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+      a[0] = fm * f[i][0];
+      a[1] = fm * f[i][1];
+    }
+    double *s = &sums[i][2 * NB];
+    for (int d = 0; d < 2; d++)
+      for (int b = 0; b < NB; b++) s[d * NB + b] += a[d] * phi(b);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the current cycle is complete: add it to the committed sums and update
+   the output of every atom
+------------------------------------------------------------------------- */
+
+void FixLockin::commit()
+{
+  gram += gram_partial;
+  gram_partial.setZero();
+  nsamples += nsamples_partial;
+  nsamples_partial = 0.0;
+  ncycles++;
+  gram_inverse = gram.inverse();
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int k = 0; k < 2 * NB; k++) {
+      sums[i][k] += sums[i][2 * NB + k];
+      sums[i][2 * NB + k] = 0.0;
+    }
+    finish(i);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLockin::finish(int i)
+{
+  if (ncycles == 0 || !(atom->mask[i] & groupbit)) {
+    for (int k = 0; k < NRESULT; k++) result[i][k] = 0.0;
+    return;
+  }
+  for (int d = 0; d < 2; d++) {
+    const granwave::LockinResult r = granwave::lockin_result(gram_inverse, &sums[i][d * NB]);
+    result[i][2 * d] = r.amplitude;
+    result[i][2 * d + 1] = r.phase;
+    result[i][4 + d] = r.mean;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   committed whole cycles and the samples in them
+------------------------------------------------------------------------- */
+
+double FixLockin::compute_vector(int n)
+{
+  return n == 0 ? static_cast<double>(ncycles) : nsamples;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLockin::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[NGLOBAL];
+  int m = 0;
+  list[m++] = clock.time(update->ntimestep);
+  list[m++] = static_cast<double>(last_step);
+  list[m++] = static_cast<double>(cycle);
+  list[m++] = static_cast<double>(ncycles);
+  list[m++] = nsamples;
+  list[m++] = nsamples_partial;
+  for (int k = 0; k < NB * NB; k++) list[m++] = gram(k);
+  for (int k = 0; k < NB * NB; k++) list[m++] = gram_partial(k);
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(list), 1, fp);
+}
+
+void FixLockin::restart(char *buf)
+{
+  const double *list = reinterpret_cast<double *>(buf);
+  int m = 0;
+  clock.start(list[m++], update->ntimestep, update->dt);
+  last_step = static_cast<bigint>(list[m++]);
+  cycle = static_cast<bigint>(list[m++]);
+  ncycles = static_cast<bigint>(list[m++]);
+  nsamples = list[m++];
+  nsamples_partial = list[m++];
+  for (int k = 0; k < NB * NB; k++) gram(k) = list[m++];
+  for (int k = 0; k < NB * NB; k++) gram_partial(k) = list[m++];
+  if (ncycles > 0) gram_inverse = gram.inverse();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLockin::grow_arrays(int nmax)
+{
+  memory->grow(sums, nmax, NSUMS, "lockin:sums");
+  memory->grow(result, nmax, NRESULT, "lockin:result");
+  array_atom = result;
+}
+
+void FixLockin::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(sums[j], sums[i], NSUMS * sizeof(double));
+  memcpy(result[j], result[i], NRESULT * sizeof(double));
+}
+
+// atoms created during the run enter with empty sums
+void FixLockin::set_arrays(int i)
+{
+  for (int k = 0; k < NSUMS; k++) sums[i][k] = 0.0;
+  for (int k = 0; k < NRESULT; k++) result[i][k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   migration carries the sums; the output follows from them
+------------------------------------------------------------------------- */
+
+int FixLockin::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NSUMS; k++) buf[k] = sums[i][k];
+  return NSUMS;
+}
+
+int FixLockin::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NSUMS; k++) sums[nlocal][k] = buf[k];
+  finish(nlocal);
+  return NSUMS;
+}
+
+/* ----------------------------------------------------------------------
+   restart: buf[0] is the length of this fix's record
+------------------------------------------------------------------------- */
+
+int FixLockin::pack_restart(int i, double *buf)
+{
+  buf[0] = NSUMS + 1;
+  for (int k = 0; k < NSUMS; k++) buf[k + 1] = sums[i][k];
+  return NSUMS + 1;
+}
+
+void FixLockin::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  for (int k = 0; k < NSUMS; k++) sums[nlocal][k] = extra[nlocal][m + 1 + k];
+  finish(nlocal);
+}
+
+int FixLockin::size_restart(int /*nlocal*/)
+{
+  return NSUMS + 1;
+}
+
+int FixLockin::maxsize_restart()
+{
+  return NSUMS + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixLockin::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * (NSUMS + NRESULT) * sizeof(double);
+}

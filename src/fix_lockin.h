@@ -1,0 +1,71 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: fix lockin, per-atom amplitude and phase of the x and y
+   acceleration at a drive frequency, from least-squares sums accumulated
+   over whole drive cycles (Melin, PRE 49, 2353 (1994), Figs. 6, 7, 10, 11).
+   See doc/fix_lockin.rst.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_LOCKIN_H
+#define LMP_FIX_LOCKIN_H
+
+#include "fix.h"
+#include "lsq_kernel.h"
+#include "step_clock.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class FixLockin : public Fix {
+ public:
+  FixLockin(class LAMMPS *, int, char **);
+  ~FixLockin() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void reset_dt() override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
+ private:
+  // per atom: projections on the basis of the committed whole cycles (x
+  // then y), then those of the current, incomplete cycle
+  static constexpr int NB = granwave::LOCKIN_NBASIS;
+  static constexpr int NSUMS = 4 * NB;
+  static constexpr int NRESULT = 6;    // amp_x phase_x amp_y phase_y mean_x mean_y
+  static constexpr int NGLOBAL = 6 + 2 * NB * NB;    // doubles in the global restart record
+
+  double freq, omega, tstart;
+  std::string id_accel;            // fix whose per-atom array holds the accelerations
+  class Fix *accel_fix;
+  granwave::StepClock clock;       // t = 0 when the fix is defined
+  bigint last_step;                // last sampled step, -1 if none
+  bigint cycle;                    // index of the current cycle, -1 before the first
+  bigint ncycles;                  // committed whole cycles
+  double nsamples, nsamples_partial;
+  Eigen::Matrix3d gram, gram_partial, gram_inverse;
+
+  double **sums;
+  double **result;
+
+  void sample();
+  void commit();
+  void finish(int i);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,8 @@
+# In-situ diagnostics: compute wave/front, fix front/speed, fix lockin,
+# compute contact/local. Kernels, in-process physics (serial and np2),
+# launcher scene checks (front vs direct tracking, contacts of the
+# equilibrated packing, lock-in restart), bad input.
+granwave_kernel_test(test_lsq_kernel test_lsq_kernel.cpp)
+
+granwave_lammps_test(test_diagnostics test_diagnostics.cpp)
+granwave_lammps_test_np2(test_diagnostics)
