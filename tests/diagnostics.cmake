@@ -14,3 +14,44 @@ foreach(mode front contacts lockin)
   set_tests_properties(diagnostics_${mode} PROPERTIES PROCESSORS 2
     ENVIRONMENT "GRANWAVE_LMP=${GRANWAVE_LMP};GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
 endforeach()
+
+# bad input: one clear ERROR per case, "name|command|regex"
+foreach(case
+    "front_no_pe|compute f all wave/front|expected c_ID of a per-atom energy"
+    "front_not_c|compute f all wave/front pe|pe is not c_ID"
+    "front_diameter|compute f all wave/front c_pe diameter -1|diameter must be > 0"
+    "front_static|compute f all wave/front c_pe static maybe|static maybe: must be yes or no"
+    "front_keyword|compute f all wave/front c_pe depth 1|unknown keyword depth"
+    "front_missing|compute f all wave/front c_pe diameter|missing value for diameter"
+    "front_empty|compute f nobody wave/front c_pe|group nobody is empty"
+    "front_no_compute|compute f all wave/front c_nope|compute nope does not exist"
+    "front_not_peratom|compute f all wave/front c_front|compute front does not compute a per-atom vector"
+    "speed_args|fix s all front/speed 10|expected N c_ID"
+    "speed_every|fix s all front/speed 0 c_front|N must be > 0"
+    "speed_not_c|fix s all front/speed 10 front|front is not c_ID"
+    "speed_no_compute|fix s all front/speed 10 c_nope|compute nope does not exist"
+    "speed_not_front|fix s all front/speed 10 c_pe|compute pe is not compute wave/front"
+    "speed_window|fix s all front/speed 10 c_front xwindow 1|xwindow needs XLO XHI"
+    "speed_window_order|fix s all front/speed 10 c_front xwindow 2 1|XLO must be < XHI"
+    "speed_keyword|fix s all front/speed 10 c_front twindow 0 1|unknown keyword twindow"
+    "lockin_args|fix l all lockin|expected FREQ"
+    "lockin_freq|fix l all lockin -5|FREQ must be > 0"
+    "lockin_number|fix l all lockin abc|Expected floating point"
+    "lockin_start|fix l all lockin 100 start -1|start must be >= 0"
+    "lockin_missing|fix l all lockin 100 start|missing value for start"
+    "lockin_accel|fix l all lockin 100 accel v_a|accel v_a: must be f_ID"
+    "lockin_no_fix|fix l all lockin 100 accel f_nope|fix nope does not exist"
+    "lockin_no_array|fix l all lockin 100 accel f_nve|fix nve has no per-atom array"
+    "lockin_period|fix l all lockin 2e4|shorter than two timesteps"
+    "lockin_keyword|fix l all lockin 100 phase 1|unknown keyword phase"
+    "contact_args|compute c all contact/local 1|no arguments expected")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 command)
+  list(GET fields 2 regex)
+  granwave_error_test(diagnostics_error_${name} diagnostics_bad.lmp "${regex}" -var cmd "${command}")
+endforeach()
+granwave_error_test(diagnostics_error_contact_pair diagnostics_bad.lmp
+                    "requires pair_style hertz/lattice" -var cmd "compute c all contact/local"
+                    -var pairstyle "granular"
+                    -var paircoeff "* * hertz 1e8 0 tangential linear_nohistory 0 0")
