@@ -36,6 +36,7 @@ class PairHertzLattice : public Pair {
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
   // State of the contacts of this proc's atoms, for the energy ledger and
   // the stability guard (src/pair_hertz_lattice_contacts.cpp). Sums count
