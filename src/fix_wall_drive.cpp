@@ -54,19 +54,18 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
   }
 
   // the drive's clock: t = 0 when the fix is defined, unless delayed by start
-  clock = 0.0;
+  double t0 = 0.0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "start") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Illegal fix wall/drive command: start needs a value");
-      clock = -utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      t0 = -utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else {
       error->all(FLERR, "Illegal fix wall/drive command: unknown keyword {}", arg[iarg]);
     }
   }
 
-  clock_step = update->ntimestep;
-  clock_dt = update->dt;
+  clock.start(t0, update->ntimestep, update->dt);
 
   // the drive's time and the per-atom origins are state: keep them in restarts
   restart_global = 1;
@@ -109,15 +108,13 @@ int FixWallDrive::setmask()
 }
 
 /* ----------------------------------------------------------------------
-   The drive keeps its own clock instead of update->atime: this LAMMPS
-   version neither stores atime in restart files nor keeps it through the
-   first run after read_restart. The clock is re-anchored whenever the
-   timestep size may have changed (at every run's init, and reset_dt).
+   the drive's own clock (step_clock.h) is re-anchored whenever the
+   timestep size may have changed: at every run's init, and reset_dt
 ------------------------------------------------------------------------- */
 
 void FixWallDrive::init()
 {
-  sync_clock();
+  clock.anchor(update->ntimestep, update->dt);
   gears.clear();
   for (int m = 0; m < modify->nfix; m++)
     if (auto gear = dynamic_cast<FixGear5 *>(modify->fix[m])) gears.push_back(gear);
@@ -125,19 +122,12 @@ void FixWallDrive::init()
 
 void FixWallDrive::reset_dt()
 {
-  sync_clock();
-}
-
-void FixWallDrive::sync_clock()
-{
-  clock = drive_time();
-  clock_step = update->ntimestep;
-  clock_dt = update->dt;
+  clock.anchor(update->ntimestep, update->dt);
 }
 
 double FixWallDrive::drive_time() const
 {
-  return clock + (update->ntimestep - clock_step) * clock_dt;
+  return clock.time(update->ntimestep);
 }
 
 /* ----------------------------------------------------------------------
@@ -222,11 +212,9 @@ void FixWallDrive::write_restart(FILE *fp)
 
 void FixWallDrive::restart(char *buf)
 {
-  clock = reinterpret_cast<double *>(buf)[0];
-  clock_step = update->ntimestep;
-  clock_dt = update->dt;
+  clock.start(reinterpret_cast<double *>(buf)[0], update->ntimestep, update->dt);
   // the restarted atoms sit where the drive had put them
-  u_imposed = granwave::drive_state(shape, amplitude, omega, clock).d[0];
+  u_imposed = granwave::drive_state(shape, amplitude, omega, drive_time()).d[0];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -8,6 +8,7 @@
 #define LMP_FIX_WALL_DRIVE_H
 
 #include "fix.h"
+#include "step_clock.h"
 #include "wall_drive_kernel.h"
 
 #include <vector>
@@ -48,15 +49,12 @@ class FixWallDrive : public Fix {
   int dim;                        // driven component: 0, 1, 2
   granwave::DriveShape shape;
   double amplitude, omega;        // A and 2 pi f (omega unused for step)
-  double clock;                   // drive time t at step clock_step
-  bigint clock_step;
-  double clock_dt;                // timestep size since clock_step
+  granwave::StepClock clock;      // drive time t, 0 when the fix is defined
   double *xorigin;                // per-atom reference position x0 of component dim
   double u_imposed;               // displacement u last imposed on the atoms
   double u_before_setup;          // u_imposed before the latest set-up
   std::vector<class FixGear5 *> gears;    // integrators whose stored derivatives follow u(t)
 
-  void sync_clock();
   double drive_time() const;
   void impose(double t, bool derivatives);
 };
