@@ -42,6 +42,27 @@ function(granwave_error_test name deck regex)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/decks)
 endfunction()
 
+# A python checker (tests/check_*.py, using tests/deckcheck.py) that runs the
+# launcher on decks, serial and on 2 ranks: deckcheck finds both through the
+# environment.
+function(granwave_deck_check name script)
+  add_test(NAME ${name} COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES PROCESSORS 2 ENVIRONMENT
+    "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+endfunction()
+
+# A table of bad-input cases for one deck: each case "name|value|regex" runs
+# DECK with -var VAR value as test PREFIX_name (see granwave_error_test).
+function(granwave_error_cases prefix deck var)
+  foreach(case ${ARGN})
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 name)
+    list(GET fields 1 value)
+    list(GET fields 2 regex)
+    granwave_error_test(${prefix}_${name} ${deck} "${regex}" -var ${var} "${value}")
+  endforeach()
+endfunction()
+
 file(GLOB GRANWAVE_TEST_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(module ${GRANWAVE_TEST_MODULES})
   include(${module})

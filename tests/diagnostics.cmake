@@ -8,15 +8,11 @@ granwave_lammps_test(test_diagnostics test_diagnostics.cpp)
 granwave_lammps_test_np2(test_diagnostics)
 
 foreach(mode front contacts lockin)
-  add_test(NAME diagnostics_${mode}
-           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnostics.py ${mode}
-                   ${PROJECT_SOURCE_DIR}/inputs)
-  set_tests_properties(diagnostics_${mode} PROPERTIES PROCESSORS 2
-    ENVIRONMENT "GRANWAVE_LMP=${GRANWAVE_LMP};GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+  granwave_deck_check(diagnostics_${mode} check_diagnostics.py ${mode} ${PROJECT_SOURCE_DIR}/inputs)
 endforeach()
 
-# bad input: one clear ERROR per case, "name|command|regex"
-foreach(case
+# bad input: one clear ERROR per case
+granwave_error_cases(diagnostics_error diagnostics_bad.lmp cmd
     "front_no_pe|compute f all wave/front|expected c_ID of a per-atom energy"
     "front_not_c|compute f all wave/front pe|pe is not c_ID"
     "front_diameter|compute f all wave/front c_pe diameter -1|diameter must be > 0"
@@ -45,12 +41,6 @@ foreach(case
     "lockin_period|fix l all lockin 2e4|shorter than two timesteps"
     "lockin_keyword|fix l all lockin 100 phase 1|unknown keyword phase"
     "contact_args|compute c all contact/local 1|no arguments expected")
-  string(REPLACE "|" ";" fields "${case}")
-  list(GET fields 0 name)
-  list(GET fields 1 command)
-  list(GET fields 2 regex)
-  granwave_error_test(diagnostics_error_${name} diagnostics_bad.lmp "${regex}" -var cmd "${command}")
-endforeach()
 granwave_error_test(diagnostics_error_contact_pair diagnostics_bad.lmp
                     "requires pair_style hertz/lattice" -var cmd "compute c all contact/local"
                     -var pairstyle "granular"

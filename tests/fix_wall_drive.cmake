@@ -2,11 +2,8 @@
 granwave_kernel_test(test_wall_drive_kernel test_wall_drive_kernel.cpp)
 granwave_lammps_test(test_fix_wall_drive test_fix_wall_drive.cpp)
 granwave_lammps_test_np2(test_fix_wall_drive)
-add_test(NAME wall_drive_restart_and_mpi
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_wall_drive.py)
-set_tests_properties(wall_drive_restart_and_mpi PROPERTIES PROCESSORS 2
-  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
-foreach(case
+granwave_deck_check(wall_drive_restart_and_mpi check_wall_drive.py)
+granwave_error_cases(wall_drive_error wall_drive_bad.lmp fixargs
     "missing_args|wall wall/drive x sine 1e-5|Illegal fix wall/drive command"
     "no_amplitude|wall wall/drive x step|Illegal fix wall/drive command"
     "bad_dim|wall wall/drive w step 1e-5|unknown dimension w"
@@ -17,11 +14,5 @@ foreach(case
     "bad_keyword|wall wall/drive x step 1e-5 phase 1|unknown keyword phase"
     "start_no_value|wall wall/drive x step 1e-5 start|start needs a value"
     "unknown_group|nogroup wall/drive x step 1e-5|Could not find fix group ID")
-  string(REPLACE "|" ";" fields "${case}")
-  list(GET fields 0 name)
-  list(GET fields 1 fixargs)
-  list(GET fields 2 regex)
-  granwave_error_test(wall_drive_error_${name} wall_drive_bad.lmp "${regex}" -var fixargs "${fixargs}")
-endforeach()
 granwave_error_test(wall_drive_error_periodic wall_drive_bad.lmp "non-periodic boundary"
                     -var fixargs "wall wall/drive x step 1e-5" -var bx p)

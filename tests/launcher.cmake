@@ -7,12 +7,5 @@ add_test(NAME launcher_matches_lmp_np2
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp ${GRANWAVE_MPIRUN} -np 2)
 set_tests_properties(launcher_matches_lmp_np2 PROPERTIES PROCESSORS 2)
 granwave_error_test(launcher_plugin_missing_file plugin_missing.lmp "Open of plugin file")
-add_test(NAME plugin_load_provides_styles
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin.py $<TARGET_FILE:granwaveplugin>
-                 ${PROJECT_SOURCE_DIR}/inputs)
-set_tests_properties(plugin_load_provides_styles PROPERTIES
-  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>")
-add_test(NAME launcher_styles_survive_clear
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_clear.py ${PROJECT_SOURCE_DIR}/inputs)
-set_tests_properties(launcher_styles_survive_clear PROPERTIES
-  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>")
+granwave_deck_check(plugin_load_provides_styles check_plugin.py $<TARGET_FILE:granwaveplugin> ${PROJECT_SOURCE_DIR}/inputs)
+granwave_deck_check(launcher_styles_survive_clear check_clear.py ${PROJECT_SOURCE_DIR}/inputs)

@@ -2,10 +2,7 @@
 granwave_kernel_test(test_stability_kernel test_stability_kernel.cpp)
 
 # fix energy/ledger: balance residual, step work, restart, MPI
-add_test(NAME fix_energy_ledger
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_energy_ledger.py ${PROJECT_SOURCE_DIR}/inputs)
-set_tests_properties(fix_energy_ledger PROPERTIES PROCESSORS 2
-  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+granwave_deck_check(fix_energy_ledger check_energy_ledger.py ${PROJECT_SOURCE_DIR}/inputs)
 
 # fix stability/guard: runs that go bad stop with an ERROR naming step, atom, cause
 function(guard_error name regex)
@@ -26,7 +23,4 @@ guard_error(pulse_half_diameter
 guard_error(unknown_keyword "unknown keyword foo" -var guardargs foo)
 guard_error(no_such_ledger "fix ID nosuch does not exist" -var guardargs "energy nosuch 0.1")
 guard_error(bad_every "N 0: must be > 0" -var every 0)
-add_test(NAME fix_stability_guard
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_stability_guard.py ${PROJECT_SOURCE_DIR}/inputs)
-set_tests_properties(fix_stability_guard PROPERTIES
-  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+granwave_deck_check(fix_stability_guard check_stability_guard.py ${PROJECT_SOURCE_DIR}/inputs)
