@@ -226,6 +226,13 @@ void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
 
 /* ---------------------------------------------------------------------- */
 
+void FixGear5::reset_history()
+{
+  for (int i = 0; i < atom->nlocal; i++) high[i][FLAG] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double FixGear5::derivative(int i, int dim, int order) const
 {
   return order == 2 ? accel[i][dim] : high[i][3 * (order - 3) + dim];

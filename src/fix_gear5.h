@@ -38,6 +38,10 @@ class FixGear5 : public Fix {
   // a = x'', b = x''', c = x'''', d = x^(5). Call from setup() or later (an
   // atom not yet initialised is first initialised from its current force).
   void prescribe(int i, int dim, double a, double b, double c, double d);
+  // Forget the derivative history of every atom (after a discontinuity of
+  // the state, e.g. a step of fix wall/drive): each starts again from a =
+  // f/m and zero higher derivatives at its next set-up or step.
+  void reset_history();
   // Stored derivative x^(order) of local atom i, order 2..5.
   double derivative(int i, int dim, int order) const;
 

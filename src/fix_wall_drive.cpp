@@ -138,6 +138,10 @@ double FixWallDrive::drive_time() const
 void FixWallDrive::impose(double t, bool derivatives)
 {
   const granwave::DriveState s = granwave::drive_state(shape, amplitude, omega, t);
+  // a step is a discontinuity of the state: the Gear history of every atom
+  // is void, gear5 starts again from the forces with the wall displaced
+  if (shape == granwave::DriveShape::STEP && s.d[0] != u_imposed)
+    for (auto gear : gears) gear->reset_history();
   u_imposed = s.d[0];
   double **x = atom->x;
   double **v = atom->v;
