@@ -30,3 +30,15 @@ add_test(NAME fix_stability_guard
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_stability_guard.py ${PROJECT_SOURCE_DIR}/inputs)
 set_tests_properties(fix_stability_guard PROPERTIES
   ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+
+# Extreme cases: Y = 1e12 Pa, zero gravity, open gaps, single row / column,
+# one atom, empty groups (physics checked) ...
+add_test(NAME extreme_cases
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_extreme.py ${PROJECT_SOURCE_DIR}/inputs)
+set_tests_properties(extreme_cases PROPERTIES
+  ENVIRONMENT "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+# ... and the ones that must stop with a clear ERROR
+granwave_error_test(extreme_atoms_leaving_box extreme.lmp "Lost atoms: original 2 current"
+                    -var case lost)
+granwave_error_test(extreme_nonfinite_velocity extreme.lmp
+                    "non-finite position or velocity of atom 5 at step 0" -var case nonfinite)
