@@ -41,4 +41,4 @@ set_tests_properties(extreme_cases PROPERTIES
 granwave_error_test(extreme_atoms_leaving_box extreme.lmp "Lost atoms: original 2 current"
                     -var case lost)
 granwave_error_test(extreme_nonfinite_velocity extreme.lmp
-                    "non-finite position or velocity of atom 5 at step 0" -var case nonfinite)
+                    "non-finite position or velocity of atom 2 at step 0" -var case nonfinite)
