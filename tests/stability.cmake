@@ -24,3 +24,12 @@ guard_error(unknown_keyword "unknown keyword foo" -var guardargs foo)
 guard_error(no_such_ledger "fix ID nosuch does not exist" -var guardargs "energy nosuch 0.1")
 guard_error(bad_every "N 0: must be > 0" -var every 0)
 granwave_deck_check(fix_stability_guard check_stability_guard.py ${PROJECT_SOURCE_DIR}/inputs)
+
+# Extreme cases: Y = 1e12 Pa, zero gravity, open gaps, single row / column,
+# one atom, empty groups (physics checked) ...
+granwave_deck_check(extreme_cases check_extreme.py ${PROJECT_SOURCE_DIR}/inputs)
+# ... and the ones that must stop with a clear ERROR
+granwave_error_test(extreme_atoms_leaving_box extreme.lmp "Lost atoms: original 2 current"
+                    -var case lost)
+granwave_error_test(extreme_nonfinite_velocity extreme.lmp
+                    "non-finite position or velocity of atom 2 at step 0" -var case nonfinite)
