@@ -4,9 +4,10 @@
 every integrator between 1.8 and 3 on the undamped collision (contact onset
 makes a(t) only C^1), about 1 on the damped collision and the pulse (the
 damping force jumps at contact onset); pair granular + fix nve gives the
-errors of hertz/lattice + fix nve; the pulse front error of Gear-5 started
-from the set-up forces is far below that of Gear-5 continuing the restart's
-derivatives; the ledger residual stays below 1 % of the turnover at the end.
+errors of hertz/lattice + fix nve; Gear-5 continuing the equilibrated
+restart (in.pulse's path) gives the pulse of Gear-5 started from the set-up
+forces, because the wall/drive step restarts its derivative history; the
+ledger residual stays below 1 % of the turnover at the end.
 usage: check_work_precision.py BENCH_SCRIPT"""
 import csv
 import os
@@ -54,11 +55,13 @@ for (problem, integ, steps), row in errors.items():
                 a, b = float(row[metric]), float(mine[metric])
                 assert abs(a - b) <= 1e-6 * b + 1e-12, (problem, steps, metric, a, b)
 
-# Gear-5 from the set-up forces vs continuing the restart's derivatives
+# Gear-5 from the set-up forces vs continuing the restart's state: before the
+# step reset the history, the restart path was 25 times worse (1.13e-2 D)
 fresh = float(errors[("pulse", "gear5_20", "600")]["front_err"])
-stale = float(errors[("pulse", "gear5_restart", "600")]["front_err"])
-print("pulse front error at dt 5e-7: gear5 %.2e D, gear5 with restart state %.2e D" % (fresh, stale))
-assert fresh < 0.1 * stale and stale > 0.005
+restarted = float(errors[("pulse", "gear5_restart", "600")]["front_err"])
+print("pulse front error at dt 5e-7: gear5 %.3e D, gear5 from the restart state %.3e D"
+      % (fresh, restarted))
+assert fresh < 1e-3 and abs(restarted - fresh) <= 1e-9 * fresh
 
 for scene in ("step", "sine"):
     final = [r for r in ledger if r["scene"] == scene][-1]
