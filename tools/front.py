@@ -23,25 +23,7 @@ import glob
 import re
 import numpy as np
 
-
-def read_dump(path):
-    with open(path) as f:
-        lines = f.readlines()
-    step = int(lines[1])
-    n = int(lines[3])
-    cols = lines[8].split()[2:]
-    a = np.loadtxt(lines[9:9 + n])
-    return step, {c: a[:, k] for k, c in enumerate(cols)}
-
-
-def lattice(x, y, nx):
-    order = np.lexsort((x, y))          # by y, then x
-    ny = len(x) // nx
-    idx = order.reshape(ny, nx)          # idx[row, col] = atom index
-    # within a row sort by x (rows are separated by ~0.87 D in y)
-    for r in range(ny):
-        idx[r] = idx[r][np.argsort(x[idx[r]])]
-    return idx
+from granwave_io import lattice, read_dump
 
 
 def pairs(idx, x):

@@ -1,0 +1,145 @@
+"""Numbers behind the paper's claims, from the outputs of inputs/in.pulse and
+inputs/in.drive (read with granwave_io). Every function returns plain
+floats/arrays; figures.py draws them and report.py states them.
+
+Depth h of row k in a packing of nrows rows: (nrows - 1 - k) sqrt(3)/2 D,
+the height of the beads resting on it (the pressure grows linearly in h).
+"""
+import numpy as np
+
+from granwave_io import lattice
+
+ROW = np.sqrt(3) / 2      # row spacing in units of D
+
+
+def depth(nrows, D):
+    return (nrows - 1 - np.arange(nrows)) * ROW * D
+
+
+def power_law(h, v):
+    """Fit v = c h^b over the rows with h > 0: (b, standard error of b), by
+    least squares of ln v against ln h."""
+    ok = h > 0
+    X = np.log(h[ok])
+    Y = np.log(v[ok])
+    A = np.stack([X, np.ones_like(X)], 1)
+    coef, res, _, _ = np.linalg.lstsq(A, Y, rcond=None)
+    dof = ok.sum() - 2
+    s2 = float(res[0]) / dof if len(res) and dof > 0 else 0.0
+    return float(coef[0]), float(np.sqrt(s2 / np.sum((X - X.mean()) ** 2)))
+
+
+def linear_slope(h, v):
+    """dv/dh by least squares (velocity per depth) and its standard error."""
+    A = np.stack([h, np.ones_like(h)], 1)
+    coef, res, _, _ = np.linalg.lstsq(A, v, rcond=None)
+    s2 = float(res[0]) / (len(h) - 2) if len(res) and len(h) > 2 else 0.0
+    return float(coef[0]), float(np.sqrt(s2 / np.sum((h - h.mean()) ** 2)))
+
+
+def depth_profile(v, D):
+    """Claims of Fig. 3/4 for one per-row front velocity profile v[row]."""
+    n = len(v)
+    h = depth(n, D)
+    b, b_err = power_law(h, v)
+    # lower and upper half separately: how much the exponent depends on the range
+    half = n // 2
+    b_low = power_law(h[:half], v[:half])[0]
+    b_up = power_law(h[half:], v[half:])[0]
+    slope, slope_err = linear_slope(h, v)
+    k = max(2, n // 10)
+    surface, bottom = float(v[-k:].mean()), float(v[:k].mean())
+    # the continuum law's ratio between the same rows: (h_surface / h_bottom)^(1/6)
+    h_s, h_b = float(h[-k:][h[-k:] > 0].mean()), float(h[:k].mean())
+    return dict(rows=n, mean=float(v.mean()), exponent=b, exponent_err=b_err,
+                exponent_lower_half=b_low, exponent_upper_half=b_up,
+                slope=slope, slope_err=slope_err, surface=surface, bottom=bottom,
+                ratio=surface / bottom, ratio_continuum=(h_s / h_b) ** (1 / 6), band=k)
+
+
+def speed_vs_time(steps, xf, dt, width, nwin=6):
+    """Front speed versus time (Fig. 5): the median over rows of the front
+    position, fitted by straight lines over nwin consecutive windows while the
+    median front is between 10 % and 90 % of the width. Returns window
+    centres (s), speeds and standard errors (m/s)."""
+    t = steps * dt
+    x0 = xf[0].min()
+    m = np.median(xf - x0, axis=1)
+    # frames up to the first arrival at 90 %: no reflections
+    stop = np.nonzero(m > 0.9 * width)[0]
+    end = stop[0] if len(stop) else len(t)
+    sel = np.nonzero(m[:end] >= 0.1 * width)[0]
+    tc, v, e = [], [], []
+    for w in np.array_split(sel, nwin):
+        if len(w) < 3:
+            continue
+        s, se = linear_slope(t[w], m[w])
+        tc.append(t[w].mean())
+        v.append(s)
+        e.append(se)
+    return np.array(tc), np.array(v), np.array(e), t[:end], m[:end]
+
+
+def kinetic_energy(d):
+    return 0.5 * d["mass"] * (d["vx"] ** 2 + d["vy"] ** 2)
+
+
+def contact_stats(bonds, y_of_id, D):
+    """Contact network claims (Fig. 1) from compute contact/local rows
+    (id1 id2 overlap force angle) and bead heights by id."""
+    angle, force, overlap = bonds[:, 4], bonds[:, 3], bonds[:, 2]
+    hor = (angle < 30) | (angle > 150)
+    fh, fd = force[hor], force[~hor]
+    mean_d = fd[fd > 0].mean()
+    # mean horizontal overlap in the lower and upper half of the packing:
+    # the paper says it hardly depends on depth in the polydisperse case
+    yb = y_of_id[bonds[hor, 0].astype(int)]
+    mid = 0.5 * (yb.min() + yb.max())
+    oh = overlap[hor]
+    return dict(n_horizontal=int(hor.sum()), n_inclined=int((~hor).sum()),
+                carrying=float(np.mean(fh > 1e-3 * mean_d)),
+                force_ratio=float(fh.sum() / fd.sum()),
+                max_ratio=float(fh.max() / fd.max()),
+                inclined_open=float(np.mean(fd <= 0)),
+                overlap_lower=float(oh[yb < mid].mean() / D),
+                overlap_upper=float(oh[yb >= mid].mean() / D))
+
+
+def lockin_maps(d, nx):
+    """Per-bead columns of in.drive's dump on the lattice grid [row, column]."""
+    idx = lattice(d["x"], d["y"], nx)
+    return {k: d[k][idx] for k in d}
+
+
+def ipr(a):
+    """Inverse participation ratio N sum a^4 / (sum a^2)^2: 1 for a uniform
+    field, N when one bead carries everything."""
+    a2 = a.ravel() ** 2
+    return float(len(a2) * np.sum(a2 ** 2) / np.sum(a2) ** 2)
+
+
+def localisation(amp):
+    """Localisation of the acceleration amplitude grid amp[row, column]
+    (Fig. 9) over the interior beads (not the bottom row, not the walls):
+    IPR, IPR of the same beads' column-mean profile (the smooth decline with
+    distance alone), the fraction of beads that carry half of sum a^2, and
+    the column-mean profile (columns 1 .. NX-2)."""
+    a = amp[1:, 1:-1]
+    profile = a.mean(axis=0)
+    smooth = np.broadcast_to(profile, a.shape)
+    a2 = np.sort(a.ravel() ** 2)[::-1]
+    half = int(np.searchsorted(np.cumsum(a2), 0.5 * a2.sum())) + 1
+    return dict(ipr=ipr(a), ipr_smooth=ipr(smooth), half_fraction=half / len(a2),
+                profile=profile)
+
+
+def decline(profile, D):
+    """Amplitude decline with distance from the driven wall, from the
+    column-mean amplitude of columns 1 .. NX-2: decay length of an
+    exponential fit (in D) and the ratio far/near (last over first)."""
+    x = np.arange(1, len(profile) + 1, dtype=float)
+    ok = np.isfinite(profile) & (profile > 0)
+    b = np.polyfit(x[ok], np.log(profile[ok]), 1)[0]
+    good = profile[ok]
+    return dict(decay_length=float(-1 / b) if b < 0 else float("inf"),
+                far_near=float(good[-1] / good[0]))

@@ -1,0 +1,61 @@
+"""Readers for the small in-situ outputs of granwave's scene decks
+(inputs/in.pulse, inputs/in.drive) and the triangular-lattice bookkeeping
+that the analyses share.
+
+  read_dump(path)    last snapshot of a LAMMPS text dump: (step, {column: array}), sorted by id
+  read_front(path)   fix ave/time vector file of compute wave/front: (steps, x[frame, row])
+  read_speed(path)   in.pulse's per-row fix front/speed table: (row, v, v_error, samples)
+  read_local(path)   dump local of compute contact/local: (id1, id2, overlap, force, angle) rows
+  lattice(x, y, nx)  atom indices as idx[row, column] (row 0 lowest, columns by x)
+"""
+import numpy as np
+
+
+def read_dump(path):
+    """Last snapshot of a text dump as (step, {column: array}), rows sorted by id."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    step = int(lines[start - 7])
+    columns = lines[start].split()[2:]
+    data = np.loadtxt(lines[start + 1:], ndmin=2)
+    data = data[np.argsort(data[:, columns.index("id")])]
+    return step, {c: data[:, k] for k, c in enumerate(columns)}
+
+
+def read_front(path):
+    """fix ave/time mode vector file: steps and x[frame, row]."""
+    steps, frames = [], []
+    with open(path) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    i = 0
+    while i < len(lines):
+        step, nrows = (int(v) for v in lines[i].split())
+        steps.append(step)
+        frames.append([float(line.split()[1]) for line in lines[i + 1:i + 1 + nrows]])
+        i += 1 + nrows
+    return np.array(steps), np.array(frames)
+
+
+def read_speed(path):
+    """Per-row front velocity table of in.pulse (row 0 at the bottom)."""
+    a = np.loadtxt(path, ndmin=2)
+    return a[:, 0].astype(int), a[:, 1], a[:, 2], a[:, 3].astype(int)
+
+
+def read_local(path):
+    """Entries of the last snapshot of a dump local, as a float array."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ENTRIES"))
+    return np.loadtxt(lines[start + 1:], ndmin=2)
+
+
+def lattice(x, y, nx):
+    """idx[row, column] of a packing of rows of nx beads (row 0 lowest)."""
+    order = np.lexsort((x, y))
+    idx = order.reshape(len(x) // nx, nx)
+    # rows are ~0.87 D apart in y, far more than any bead's offset in a row
+    for r in range(idx.shape[0]):
+        idx[r] = idx[r][np.argsort(x[idx[r]])]
+    return idx
