@@ -60,15 +60,16 @@ def depth_profile(v, D):
 def speed_vs_time(steps, xf, dt, width, nwin=6):
     """Front speed versus time (Fig. 5): the median over rows of the front
     position, fitted by straight lines over nwin consecutive windows while the
-    median front is between 10 % and 90 % of the width. Returns window
+    median front is between 20 % and 90 % of the width. Returns window
     centres (s), speeds and standard errors (m/s)."""
-    t = steps * dt
-    x0 = xf[0].min()
-    m = np.median(xf - x0, axis=1)
+    # at step 0 nothing has moved yet and the front is undefined (ties)
+    t = steps[1:] * dt
+    xf = xf[1:]
+    m = np.median(xf - xf.min(), axis=1)
     # frames up to the first arrival at 90 %: no reflections
     stop = np.nonzero(m > 0.9 * width)[0]
     end = stop[0] if len(stop) else len(t)
-    sel = np.nonzero(m[:end] >= 0.1 * width)[0]
+    sel = np.nonzero(m[:end] >= 0.2 * width)[0]
     tc, v, e = [], [], []
     for w in np.array_split(sel, nwin):
         if len(w) < 3:

@@ -96,30 +96,36 @@ def _field(ax, fig, g, values, label, cmap, norm=None, vmin=None, vmax=None):
 
 def amplitude_maps(out, name, title, g):
     """Figs. 6, 10: acceleration amplitude at the drive frequency, x and y."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
     for ax, col, comp in zip(axes, ("f_lock[1]", "f_lock[3]"), "xy"):
         a = g[col]
         pos = a[a > 0]
-        _field(ax, fig, g, np.clip(a, pos.min(), None), "|a_%s| (m/s^2)" % comp, "viridis",
+        _field(ax, fig, g, np.where(a > 0, a, np.nan), "|a_%s| (m/s^2)" % comp, "viridis",
                norm=LogNorm(pos.min(), pos.max()))
-        ax.set_title("%s: %s-acceleration amplitude" % (title, comp), fontsize=9)
+        ax.set_title("%s-acceleration amplitude at the drive frequency" % comp, fontsize=9)
+    fig.suptitle(title, fontsize=10)
     return _save(fig, out, name)
 
 
 def phase_maps(out, name, title, g):
-    """Figs. 7, 11: acceleration phase relative to the wall's sin(omega t)."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
-    for ax, col, comp in zip(axes, ("f_lock[2]", "f_lock[4]"), "xy"):
-        _field(ax, fig, g, g[col], "phase of a_%s (rad)" % comp, "twilight", vmin=-np.pi,
-               vmax=np.pi)
-        ax.set_title("%s: %s-acceleration phase" % (title, comp), fontsize=9)
+    """Figs. 7, 11: acceleration phase relative to the driven wall's
+    acceleration (phase pi against sin(omega t)); components held by the
+    constraints (no amplitude) are blank."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
+    for ax, col, amp, comp in zip(axes, ("f_lock[2]", "f_lock[4]"), ("f_lock[1]", "f_lock[3]"),
+                                  "xy"):
+        rel = np.angle(np.exp(1j * (g[col] - np.pi)))
+        _field(ax, fig, g, np.where(g[amp] > 0, rel, np.nan), "phase of a_%s - wall's (rad)"
+               % comp, "twilight_shifted", vmin=-np.pi, vmax=np.pi)
+        ax.set_title("%s-acceleration phase relative to the driven wall" % comp, fontsize=9)
+    fig.suptitle(title, fontsize=10)
     return _save(fig, out, name)
 
 
 def displacement_velocity(out, g, t):
     """Fig. 8: displacement from the equilibrium (drive start) and the velocity
     field at the end of the drive."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
     _field(axes[0], fig, g, g["c_disp[4]"] * 1e6, "|displacement| (um)", "magma")
     axes[0].set_title("displacement from equilibrium, t = %.3f s" % t, fontsize=9)
     speed = np.hypot(g["vx"], g["vy"])
