@@ -38,23 +38,28 @@ def linear_slope(h, v):
 
 
 def depth_profile(v, D):
-    """Claims of Fig. 3/4 for one per-row front velocity profile v[row]."""
+    """Claims of Fig. 3/4 for one per-row front velocity profile v[row]. The
+    fits use the rows below the free surface (h > 0); the surface row, whose
+    beads have no neighbours above, is reported on its own."""
     n = len(v)
     h = depth(n, D)
+    ok = h > 0
     b, b_err = power_law(h, v)
     # lower and upper half separately: how much the exponent depends on the range
     half = n // 2
     b_low = power_law(h[:half], v[:half])[0]
     b_up = power_law(h[half:], v[half:])[0]
-    slope, slope_err = linear_slope(h, v)
+    slope, slope_err = linear_slope(h[ok], v[ok])
     k = max(2, n // 10)
-    surface, bottom = float(v[-k:].mean()), float(v[:k].mean())
-    # the continuum law's ratio between the same rows: (h_surface / h_bottom)^(1/6)
-    h_s, h_b = float(h[-k:][h[-k:] > 0].mean()), float(h[:k].mean())
-    return dict(rows=n, mean=float(v.mean()), exponent=b, exponent_err=b_err,
+    top = slice(n - 1 - k, n - 1)      # the k rows below the surface row
+    surface, bottom = float(v[top].mean()), float(v[:k].mean())
+    # the continuum law's ratio between the same rows: (h_top / h_bottom)^(1/6)
+    ratio_continuum = (h[top].mean() / h[:k].mean()) ** (1 / 6)
+    return dict(rows=n, mean=float(v[ok].mean()), exponent=b, exponent_err=b_err,
                 exponent_lower_half=b_low, exponent_upper_half=b_up,
                 slope=slope, slope_err=slope_err, surface=surface, bottom=bottom,
-                ratio=surface / bottom, ratio_continuum=(h_s / h_b) ** (1 / 6), band=k)
+                ratio=surface / bottom, ratio_continuum=float(ratio_continuum), band=k,
+                surface_row=float(v[-1]))
 
 
 def speed_vs_time(steps, xf, dt, width, nwin=6):
@@ -92,18 +97,22 @@ def contact_stats(bonds, y_of_id, D):
     hor = (angle < 30) | (angle > 150)
     fh, fd = force[hor], force[~hor]
     mean_d = fd[fd > 0].mean()
-    # mean horizontal overlap in the lower and upper half of the packing:
-    # the paper says it hardly depends on depth in the polydisperse case
-    yb = y_of_id[bonds[hor, 0].astype(int)]
-    mid = 0.5 * (yb.min() + yb.max())
+    # mean horizontal overlap and force in the lower and upper half of the
+    # packing: the paper says the horizontal overlap hardly depends on depth
+    # in the polydisperse case, unlike the 60-degree bonds'
+    y = y_of_id[bonds[:, 0].astype(int)]
+    mid = 0.5 * (y.min() + y.max())
+    low = y < mid
     oh = overlap[hor]
-    return dict(n_horizontal=int(hor.sum()), n_inclined=int((~hor).sum()),
+    halves = lambda a, sel: (float(a[sel & low].mean()), float(a[sel & ~low].mean()))
+    return dict(force_h_halves=halves(force, hor), force_d_halves=halves(force, ~hor),n_horizontal=int(hor.sum()), n_inclined=int((~hor).sum()),
                 carrying=float(np.mean(fh > 1e-3 * mean_d)),
+                strong=float(np.mean(fh > 0.1 * mean_d)),
                 force_ratio=float(fh.sum() / fd.sum()),
                 max_ratio=float(fh.max() / fd.max()),
                 inclined_open=float(np.mean(fd <= 0)),
-                overlap_lower=float(oh[yb < mid].mean() / D),
-                overlap_upper=float(oh[yb >= mid].mean() / D))
+                overlap_lower=float(oh[low[hor]].mean() / D),
+                overlap_upper=float(oh[~low[hor]].mean() / D))
 
 
 def lockin_maps(d, nx):

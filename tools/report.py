@@ -72,12 +72,13 @@ def pulses(out, sc, res):
     for A, name in sc["amplitudes"].items():
         h, v, err = profile(name)
         res["depth_A%g" % A] = an.depth_profile(v, D)
-        curves.append(("A = %g D, <v> = %.2f m/s" % (A, v.mean()), h, v - v.mean(), err))
+        mean = res["depth_A%g" % A]["mean"]
+        curves.append(("A = %g D, <v> = %.2f m/s" % (A, mean), h, v - mean, err))
     figs.append(fg.depth_curves(out, "fig4_amplitude.png",
                                 "front velocity vs depth, mean <v> removed, g = 9.81 m/s^2",
                                 curves, "v - <v> (m/s)"))
-    res["poly_vs_mono_speed"] = float(profile(sc["poly"])[1].mean() /
-                                      profile(sc["mono"])[1].mean())
+    res["depth_poly"] = an.depth_profile(profile(sc["poly"])[1], D)
+    res["poly_vs_mono_speed"] = res["depth_poly"]["mean"] / res["depth_A0.01"]["mean"]
 
     # Fig. 5: front speed versus time
     curves = []
@@ -149,8 +150,10 @@ def markdown(size, sc, res, figs, timings):
         "static one) while the front is in 20-80 %% of the width. Depth h = rows above x "
         "sqrt(3)/2 D. Exponent b: fit v = c h^b over the rows with h > 0 (standard error of "
         "the log-log least squares; in brackets b of the lower and the upper half of the "
-        "rows). Surface/bottom: mean v of the top and bottom %d rows, next to the continuum "
-        "law's (h_top/h_bottom)^(1/6) for the same rows." % r1["band"], "",
+        "rows). All fits, means <v> and slopes dv/dh use the rows below the free surface "
+        "(h > 0). Surface/bottom: mean v of the %d rows below the surface row and of the "
+        "bottom %d rows, next to the continuum law's (h_top/h_bottom)^(1/6) for the same rows."
+        % (r1["band"], r1["band"]), "",
         "| paper's claim | measured |", "|---|---|",
         "| v(h) much weaker than the continuum v ~ h^(1/6) (b = 0.167) | b = %s +- %s "
         "[%s, %s] at g; surface/bottom = %s (continuum: %s) |"
@@ -173,21 +176,29 @@ def markdown(size, sc, res, figs, timings):
         % (", ".join("A = %s D: %s +- %s" % (k[7:], _f(res[k]["slope"]),
                                                _f(res[k]["slope_err"], 2)) for k in A),
            _f(slopes["0.005"] / np.mean(others))),
-        "| mean v per amplitude | %s |"
-        % ", ".join("A = %s D: %s m/s" % (k[7:], _f(res[k]["mean"], 4)) for k in A),
+        "| mean v per amplitude (surface row) | %s |"
+        % ", ".join("A = %s D: %s m/s (%s)" % (k[7:], _f(res[k]["mean"], 4),
+                                              _f(res[k]["surface_row"], 4)) for k in A),
+        "| sound propagates along the surface | surface row v / <v> = %s (g), %s (4 g) |"
+        % (_f(r1["surface_row"] / r1["mean"], 4), _f(r4["surface_row"] / r4["mean"], 4)),
         "| the front slows down with time | A = 0.01 D: %s m/s in the first, %s m/s in the "
         "last window, %s %% less |" % (_f(st["first"], 4), _f(st["last"], 4),
                                        _f(100 * st["decrease"], 2)),
         "| monodisperse: no horizontal bonds carry force after equilibration | %d horizontal "
-        "bonds: %s carry > 1e-3 of the mean 60-degree force; horizontal / 60-degree force sum "
-        "= %s (largest %s) |"
-        % (cm["n_horizontal"], _f(cm["carrying"], 3), _f(cm["force_ratio"], 2),
+        "bonds: %s carry > 0.1 (%s > 1e-3) of the mean 60-degree force; horizontal / 60-degree "
+        "force sum = %s (largest force: %s) |"
+        % (cm["n_horizontal"], _f(cm["strong"]), _f(cm["carrying"]), _f(cm["force_ratio"], 2),
            _f(cm["max_ratio"], 2)),
         "| polydisperse (R^2 within +-%g %%): horizontal bonds, mean horizontal overlap not "
-        "depth dependent | carrying fraction %s; force sum ratio %s; 60-degree bonds open %s; "
-        "mean horizontal overlap %s D (lower half) vs %s D (upper half) |"
-        % (100 * POLY_P, _f(cp["carrying"]), _f(cp["force_ratio"]), _f(cp["inclined_open"]),
-           _f(cp["overlap_lower"]), _f(cp["overlap_upper"])),
+        "depth dependent | %s carry > 0.1 (%s > 1e-3) of the mean 60-degree force; force sum "
+        "ratio %s; 60-degree bonds open %s; lower / upper half of the packing: mean "
+        "horizontal overlap %s / %s D, mean horizontal force %s / %s N, mean 60-degree force "
+        "%s / %s N (mono: %s / %s N) |"
+        % (100 * POLY_P, _f(cp["strong"]), _f(cp["carrying"]), _f(cp["force_ratio"]),
+           _f(cp["inclined_open"]), _f(cp["overlap_lower"], 2), _f(cp["overlap_upper"], 2),
+           _f(cp["force_h_halves"][0]), _f(cp["force_h_halves"][1]),
+           _f(cp["force_d_halves"][0]), _f(cp["force_d_halves"][1]),
+           _f(cm["force_d_halves"][0]), _f(cm["force_d_halves"][1])),
         "| polydisperse front a little faster | <v> poly / <v> mono = %s |"
         % _f(res["poly_vs_mono_speed"], 4),
         "| drive: amplitudes decline with distance | column mean of the x amplitude: decay "
