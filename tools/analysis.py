@@ -104,8 +104,12 @@ def contact_stats(bonds, y_of_id, D):
     mid = 0.5 * (y.min() + y.max())
     low = y < mid
     oh = overlap[hor]
-    halves = lambda a, sel: (float(a[sel & low].mean()), float(a[sel & ~low].mean()))
-    return dict(force_h_halves=halves(force, hor), force_d_halves=halves(force, ~hor),n_horizontal=int(hor.sum()), n_inclined=int((~hor).sum()),
+
+    def halves(a, sel):
+        return float(a[sel & low].mean()), float(a[sel & ~low].mean())
+
+    return dict(n_horizontal=int(hor.sum()), n_inclined=int((~hor).sum()),
+                force_h_halves=halves(force, hor), force_d_halves=halves(force, ~hor),
                 carrying=float(np.mean(fh > 1e-3 * mean_d)),
                 strong=float(np.mean(fh > 0.1 * mean_d)),
                 force_ratio=float(fh.sum() / fd.sum()),

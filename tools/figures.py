@@ -96,7 +96,8 @@ def _field(ax, fig, g, values, label, cmap, norm=None, vmin=None, vmax=None):
 
 def amplitude_maps(out, name, title, g):
     """Figs. 6, 10: acceleration amplitude at the drive frequency, x and y."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
+    fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
+    fig.get_layout_engine().set(wspace=0.08)
     for ax, col, comp in zip(axes, ("f_lock[1]", "f_lock[3]"), "xy"):
         a = g[col]
         pos = a[a > 0]
@@ -111,7 +112,8 @@ def phase_maps(out, name, title, g):
     """Figs. 7, 11: acceleration phase relative to the driven wall's
     acceleration (phase pi against sin(omega t)); components held by the
     constraints (no amplitude) are blank."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
+    fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
+    fig.get_layout_engine().set(wspace=0.08)
     for ax, col, amp, comp in zip(axes, ("f_lock[2]", "f_lock[4]"), ("f_lock[1]", "f_lock[3]"),
                                   "xy"):
         rel = np.angle(np.exp(1j * (g[col] - np.pi)))
@@ -125,7 +127,8 @@ def phase_maps(out, name, title, g):
 def displacement_velocity(out, g, t):
     """Fig. 8: displacement from the equilibrium (drive start) and the velocity
     field at the end of the drive."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), layout="constrained")
+    fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
+    fig.get_layout_engine().set(wspace=0.08)
     _field(axes[0], fig, g, g["c_disp[4]"] * 1e6, "|displacement| (um)", "magma")
     axes[0].set_title("displacement from equilibrium, t = %.3f s" % t, fontsize=9)
     speed = np.hypot(g["vx"], g["vy"])

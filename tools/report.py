@@ -24,7 +24,9 @@ def _by_id(d, key):
 
 
 def pulses(out, sc, res):
-    path = lambda name, ext: os.path.join(out, name + ext)
+    def path(name, ext):
+        return os.path.join(out, name + ext)
+
     # Fig. 1: contact networks of the equilibrated packings
     panels = []
     for key in ("mono", "poly"):
@@ -205,8 +207,8 @@ def markdown(size, sc, res, figs, timings):
         "length %s D, far/near %s (mono); %s D, %s (poly) |"
         % (_f(dm["decay_length"]), _f(dm["far_near"]), _f(dp["decay_length"]),
            _f(dp["far_near"])),
-        "| strongly localised amplitude peaks | IPR of the x amplitude (uniform field: 1): mono %s, "
-        "poly %s; IPR of the smooth decline alone (column means): %s, %s; half of sum a_x^2 "
+        "| strongly localised amplitude peaks | IPR of the x amplitude (uniform field: 1): "
+        "mono %s, poly %s; IPR of the smooth decline alone (column means): %s, %s; half of sum a_x^2 "
         "on %s / %s of the beads; IPR of the y amplitude: %s, %s |"
         % (_f(dm["ipr_x"]), _f(dp["ipr_x"]), _f(dm["ipr_x_smooth"]), _f(dp["ipr_x_smooth"]),
            _f(dm["half_fraction_x"], 2), _f(dp["half_fraction_x"], 2), _f(dm["ipr_y"]),
