@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The paper pipeline at its `test` size (tools/paper test: 32 x 16 pulses,
-16 x 8 drives over 4 cycles) in a scratch directory, and numbers of its
-results.json that the physics fixes.
+16 x 8 drives over 4 cycles) in a scratch directory, serial and with
+--np 2 (every number of results.json equal to round-off), and numbers of
+its results.json that the physics fixes.
 usage: check_paper.py TOOLS_DIR   (GRANWAVE_LMP in the environment)"""
 import json
 import math
@@ -16,14 +17,39 @@ FIGURES = ["fig1_network", "fig2_kinetic_energy", "fig3_depth_gravity", "fig4_am
            "fig8_displacement_velocity", "fig9_decline", "fig10_amplitude_poly",
            "fig11_phase_poly"]
 
-with tempfile.TemporaryDirectory() as out:
+
+
+def numbers(tree, prefix=""):
+    """Every number of a results.json tree, by its path."""
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            yield from numbers(value, prefix + key + ".")
+        elif isinstance(value, list):
+            for i, v in enumerate(value):
+                yield "%s%s[%d]" % (prefix, key, i), v
+        else:
+            yield prefix + key, value
+
+
+def pipeline(out, np_):
     subprocess.run(["/usr/bin/python3", os.path.join(tools, "paper"), "test", "--out", out,
-                    "--lmp", os.environ["GRANWAVE_LMP"]], check=True)
-    res = json.load(open(os.path.join(out, "results.json")))
+                    "--np", str(np_), "--lmp", os.environ["GRANWAVE_LMP"]], check=True)
+    return json.load(open(os.path.join(out, "results.json")))
+
+
+with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as out2:
+    res = pipeline(out, 1)
     report = open(os.path.join(out, "report.md")).read()
     for f in FIGURES:
         assert os.path.getsize(os.path.join(out, f + ".png")) > 10000, f
         assert "(%s.png)" % f in report, f
+    serial, parallel = dict(numbers(res)), dict(numbers(pipeline(out2, 2)))
+
+assert serial.keys() == parallel.keys()
+# means of overlaps that are ~0 on average are the most sensitive: 6e-12 measured
+worst = max(abs(serial[k] - parallel[k]) / (abs(serial[k]) + 1e-300) for k in serial)
+print("np 2 vs serial: %d numbers, largest relative difference %.2g" % (len(serial), worst))
+assert worst < 1e-9, "tools/paper --np 2 differs from serial beyond round-off"
 
 g = res["depth_g9.81"]
 print("front: <v> %.2f m/s, exponent %.4f +- %.4f, surface/bottom %.4f"
