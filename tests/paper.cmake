@@ -1,0 +1,5 @@
+# The paper pipeline (tools/paper) at its reduced `test` size: every scene
+# runs, the report and its figures are written, and numbers that the physics
+# fixes are checked (tests/check_paper.py).
+granwave_deck_check(paper_pipeline check_paper.py ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(paper_pipeline PROPERTIES TIMEOUT 300)
