@@ -167,49 +167,104 @@ void FixGear5::initialise(int i)
 
 /* ---------------------------------------------------------------------- */
 
-double FixGear5::inverse_mass(int i) const
-{
-  return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixGear5::initial_integrate(int /*vflag*/)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const int dimension = domain->dimension;
-
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    // atoms created during the run (create_attribute)
-    if (high[i][FLAG] == 0.0) initialise(i);
-    for (int d = 0; d < dimension; d++)
-      if (!(mask[i] & held_bits[d]))
-        granwave::gear5_predict<3>(coeffs, x[i][d], v[i][d], accel[i][d], &high[i][d]);
-  }
+  if (domain->dimension == 2)
+    predict<2>();
+  else
+    predict<3>();
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::final_integrate()
 {
+  if (domain->dimension == 2)
+    correct<2>();
+  else
+    correct<3>();
+}
+
+/* ----------------------------------------------------------------------
+   held components go through the same arithmetic with a zero increment,
+   so the DIM components of an atom are one vector operation. Each atom's
+   state is copied to local variables and back: the per-atom arrays might
+   alias as far as the compiler knows, which would force a reload after
+   every store and a scalar loop.
+------------------------------------------------------------------------- */
+
+namespace {
+template <int DIM> struct State {
+  double x[DIM], v[DIM], a[DIM], h[granwave::GEAR5_NHIGH][DIM];
+  State(const double *xi, const double *vi, const double *ai, const double *hi)
+  {
+    for (int d = 0; d < DIM; d++) {
+      x[d] = xi[d];
+      v[d] = vi[d];
+      a[d] = ai[d];
+      for (int k = 0; k < granwave::GEAR5_NHIGH; k++) h[k][d] = hi[3 * k + d];
+    }
+  }
+  void store(double *xi, double *vi, double *ai, double *hi) const
+  {
+    for (int d = 0; d < DIM; d++) {
+      xi[d] = x[d];
+      vi[d] = v[d];
+      ai[d] = a[d];
+      for (int k = 0; k < granwave::GEAR5_NHIGH; k++) hi[3 * k + d] = h[k][d];
+    }
+  }
+};
+}    // namespace
+
+template <int DIM> void FixGear5::predict()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const granwave::Gear5Coeffs c = coeffs;
+  const int gbit = groupbit;
+  int held[DIM];
+  for (int d = 0; d < DIM; d++) held[d] = held_bits[d];
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & gbit)) continue;
+    // atoms created during the run (create_attribute)
+    if (high[i][FLAG] == 0.0) initialise(i);
+    State<DIM> s(x[i], v[i], accel[i], high[i]);
+    double on[DIM];
+    for (int d = 0; d < DIM; d++) on[d] = (mask[i] & held[d]) ? 0.0 : 1.0;
+    for (int d = 0; d < DIM; d++)
+      granwave::gear5_predict<DIM>(c, s.x[d], s.v[d], s.a[d], &s.h[0][d], on[d]);
+    s.store(x[i], v[i], accel[i], high[i]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int DIM> void FixGear5::correct()
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  int *mask = atom->mask;
+  const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const int dimension = domain->dimension;
+  const double ftm2v = force->ftm2v;
+  const granwave::Gear5Coeffs c = coeffs;
+  const int gbit = groupbit;
+  int held[DIM];
+  for (int d = 0; d < DIM; d++) held[d] = held_bits[d];
 
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double fm = force->ftm2v * inverse_mass(i);
-    for (int d = 0; d < dimension; d++)
-      if (!(mask[i] & held_bits[d]))
-        granwave::gear5_correct<3>(coeffs, fm * f[i][d], x[i][d], v[i][d], accel[i][d],
-                                   &high[i][d]);
+    if (!(mask[i] & gbit)) continue;
+    const double fm = ftm2v * inverse_mass(i);
+    State<DIM> s(x[i], v[i], accel[i], high[i]);
+    double on[DIM];
+    for (int d = 0; d < DIM; d++) on[d] = (mask[i] & held[d]) ? 0.0 : 1.0;
+    for (int d = 0; d < DIM; d++)
+      granwave::gear5_correct<DIM>(c, fm * f[i][d], s.x[d], s.v[d], s.a[d], &s.h[0][d], on[d]);
+    s.store(x[i], v[i], accel[i], high[i]);
   }
 }
 

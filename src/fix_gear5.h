@@ -6,6 +6,7 @@
 #ifndef LMP_FIX_GEAR5_H
 #define LMP_FIX_GEAR5_H
 
+#include "atom.h"
 #include "fix.h"
 #include "gear5_kernel.h"
 
@@ -63,7 +64,12 @@ class FixGear5 : public Fix {
   double **high;
 
   void initialise(int i);
-  double inverse_mass(int i) const;
+  template <int DIM> void predict();
+  template <int DIM> void correct();
+  double inverse_mass(int i) const
+  {
+    return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
+  }
 };
 
 }    // namespace LAMMPS_NS

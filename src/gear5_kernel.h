@@ -22,6 +22,8 @@
 #ifndef GRANWAVE_GEAR5_KERNEL_H
 #define GRANWAVE_GEAR5_KERNEL_H
 
+#include <cmath>
+
 namespace granwave {
 
 // Gear's c0 for the six-value method: 3/20 (default, see doc/fix_gear5.rst
@@ -67,31 +69,37 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
 // interleaved (fix gear5's per-atom layout).
 
 // Taylor step of all six values; in place works because each line reads
-// only values of higher order that are still the old ones.
+// only values of higher order that are still the old ones. With on = 0
+// (a held component) every value stays exactly what it is: the increments
+// are scaled by 0 or 1, both exact, so free and held components share one
+// branch-free loop that the compiler vectorises over x and y.
 template <int S = 1>
-inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double &a, double *h)
+inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double &a, double *h,
+                          double on = 1.0)
 {
-  x += c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S]))));
-  v += c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S])));
-  a += c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S]));
-  h[0] += c.dt * (h[S] + c.h2 * h[2 * S]);
-  h[S] += c.dt * h[2 * S];
+  const double s = on;
+  x += s * (c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S])))));
+  v += s * (c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S]))));
+  a += s * (c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S])));
+  h[0] += s * (c.dt * (h[S] + c.h2 * h[2 * S]));
+  h[S] += s * (c.dt * h[2 * S]);
 }
 
 inline double gear5_flush(double value, double tiny)
 {
-  return (value < tiny && value > -tiny) ? 0.0 : value;
+  return std::fabs(value) < tiny ? 0.0 : value;
 }
 
-// Correction from the acceleration evaluated at the predicted state.
+// Correction from the acceleration evaluated at the predicted state. With
+// on = 0 the correction is zero: x, v and a keep their values exactly.
 template <int S = 1>
 inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double &a,
-                          double *h)
+                          double *h, double on = 1.0)
 {
-  const double delta = a_new - a;
+  const double delta = on * (a_new - a);
   x += c.k0 * delta;
   v += c.k1 * delta;
-  a = a_new;
+  a = on != 0.0 ? a_new : a;
   h[0] = gear5_flush(h[0] + c.k3 * delta, c.tiny3);
   h[S] = gear5_flush(h[S] + c.k4 * delta, c.tiny4);
   h[2 * S] = gear5_flush(h[2 * S] + c.k5 * delta, c.tiny5);

@@ -47,24 +47,28 @@ inline void perpendicular_2d(const double u[3], double t[3])
 //   f = g d^1.5 u - cn (u.vij) u - cs (vij - (u.vij) u),   u = del / r.
 // The tangential term is the full tangential part of vij; in 2D it equals
 // (t.vij) t with t = perpendicular_2d(u). With DAMP false the dissipation is
-// not computed at all. Returns the overlap d = radsum - r > 0, or 0 (and
-// leaves f untouched) when the spheres do not touch.
-template <bool DAMP>
-inline double hertz_contact(const double del[3], double rsq, double radsum, double g, double cn,
-                            double cs, const double vij[3], double f[3])
+// not computed at all. Only the first DIM components are read and written:
+// DIM = 2 for 2D, where the z components are zero and would add nothing.
+// Returns the overlap d = radsum - r > 0, or 0 (and leaves f untouched)
+// when the spheres do not touch.
+template <bool DAMP, int DIM = 3>
+inline double hertz_contact(const double del[], double rsq, double radsum, double g, double cn,
+                            double cs, const double vij[], double f[])
 {
   if (rsq >= radsum * radsum) return 0.0;
   const double r = std::sqrt(rsq);
   const double d = radsum - r;
   const double rinv = 1.0 / r;
-  const double u[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+  double u[DIM];
+  for (int k = 0; k < DIM; ++k) u[k] = del[k] * rinv;
   double fn = g * d * std::sqrt(d);
   if (DAMP) {
-    const double vn = u[0] * vij[0] + u[1] * vij[1] + u[2] * vij[2];
+    double vn = 0.0;
+    for (int k = 0; k < DIM; ++k) vn += u[k] * vij[k];
     fn -= cn * vn;
-    for (int k = 0; k < 3; ++k) f[k] = fn * u[k] - cs * (vij[k] - vn * u[k]);
+    for (int k = 0; k < DIM; ++k) f[k] = fn * u[k] - cs * (vij[k] - vn * u[k]);
   } else {
-    for (int k = 0; k < 3; ++k) f[k] = fn * u[k];
+    for (int k = 0; k < DIM; ++k) f[k] = fn * u[k];
   }
   return d;
 }

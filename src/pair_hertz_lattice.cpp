@@ -74,50 +74,53 @@ void PairHertzLattice::compute(int eflag, int vflag)
 
   if (neighbor->ncalls != bonds_ncalls) build_bond_list();
 
-  // the loop compiled for what this step needs: tallies, damping, newton
+  // the loop compiled for what this step needs: tallies, damping, newton,
+  // dimension (2D skips the z components, which are zero)
   using Eval = void (PairHertzLattice::*)();
-  static constexpr Eval eval_for[2][2][2] = {
-      {{&PairHertzLattice::eval<0, 0, 0>, &PairHertzLattice::eval<0, 0, 1>},
-       {&PairHertzLattice::eval<0, 1, 0>, &PairHertzLattice::eval<0, 1, 1>}},
-      {{&PairHertzLattice::eval<1, 0, 0>, &PairHertzLattice::eval<1, 0, 1>},
-       {&PairHertzLattice::eval<1, 1, 0>, &PairHertzLattice::eval<1, 1, 1>}}};
-  (this->*eval_for[evflag ? 1 : 0][damping][force->newton_pair ? 1 : 0])();
+  static constexpr Eval eval_for[2][2][2][2] = {
+      {{{&PairHertzLattice::eval<0, 0, 0, 2>, &PairHertzLattice::eval<0, 0, 0, 3>},
+        {&PairHertzLattice::eval<0, 0, 1, 2>, &PairHertzLattice::eval<0, 0, 1, 3>}},
+       {{&PairHertzLattice::eval<0, 1, 0, 2>, &PairHertzLattice::eval<0, 1, 0, 3>},
+        {&PairHertzLattice::eval<0, 1, 1, 2>, &PairHertzLattice::eval<0, 1, 1, 3>}}},
+      {{{&PairHertzLattice::eval<1, 0, 0, 2>, &PairHertzLattice::eval<1, 0, 0, 3>},
+        {&PairHertzLattice::eval<1, 0, 1, 2>, &PairHertzLattice::eval<1, 0, 1, 3>}},
+       {{&PairHertzLattice::eval<1, 1, 0, 2>, &PairHertzLattice::eval<1, 1, 0, 3>},
+        {&PairHertzLattice::eval<1, 1, 1, 2>, &PairHertzLattice::eval<1, 1, 1, 3>}}}};
+  (this->*eval_for[evflag ? 1 : 0][damping][force->newton_pair ? 1 : 0]
+                  [domain->dimension == 2 ? 0 : 1])();
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */
 
-template <int EVFLAG, int DAMP, int NEWTON_PAIR> void PairHertzLattice::eval()
+template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void PairHertzLattice::eval()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
+  double *const *x = atom->x;
+  double *const *v = atom->v;
+  double *const *f = atom->f;
   const double *radius = atom->radius;
   const int nlocal = atom->nlocal;
 
   for (const Bond &b : bonds) {
     const int i = b.i;
     const int j = b.j;
-    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-    const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-    double vij[3] = {0.0, 0.0, 0.0};
+    const double *xi = x[i], *xj = x[j];
+    double del[3] = {0.0, 0.0, 0.0}, vij[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < DIM; ++k) del[k] = xi[k] - xj[k];
+    double rsq = 0.0;
+    for (int k = 0; k < DIM; ++k) rsq += del[k] * del[k];
     if (DAMP)
-      for (int k = 0; k < 3; ++k) vij[k] = v[i][k] - v[j][k];
+      for (int k = 0; k < DIM; ++k) vij[k] = v[i][k] - v[j][k];
 
-    double fij[3];
-    const double d =
-        hertz_contact<DAMP>(del, rsq, radius[i] + radius[j], b.g, b.cn, b.cs, vij, fij);
+    double fij[3] = {0.0, 0.0, 0.0};
+    const double d = hertz_contact<DAMP, DIM>(del, rsq, radius[i] + radius[j], b.g, b.cn, b.cs,
+                                              vij, fij);
     if (d == 0.0) continue;
 
-    f[i][0] += fij[0];
-    f[i][1] += fij[1];
-    f[i][2] += fij[2];
-    if (NEWTON_PAIR || j < nlocal) {
-      f[j][0] -= fij[0];
-      f[j][1] -= fij[1];
-      f[j][2] -= fij[2];
-    }
+    for (int k = 0; k < DIM; ++k) f[i][k] += fij[k];
+    if (NEWTON_PAIR || j < nlocal)
+      for (int k = 0; k < DIM; ++k) f[j][k] -= fij[k];
     // the tangential force is not central: tally from the force components
     if (EVFLAG)
       ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, eflag_either ? hertz_energy(b.g, d) : 0.0, 0.0,

@@ -81,7 +81,7 @@ class PairHertzLattice : public Pair {
   void check_unbonded();
   void build_bond_list();
   template <class Visit> void for_each_close_pair(double cut, Visit visit);
-  template <int EVFLAG, int DAMP, int NEWTON_PAIR> void eval();
+  template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void eval();
 };
 
 }    // namespace LAMMPS_NS
