@@ -187,38 +187,70 @@ void FixGear5::final_integrate()
 
 /* ----------------------------------------------------------------------
    held components go through the same arithmetic with a zero increment,
-   so the DIM components of an atom are one vector operation. Each atom's
-   state is copied to local variables and back: the per-atom arrays might
-   alias as far as the compiler knows, which would force a reload after
-   every store and a scalar loop.
+   so all components of an atom take one code path; in 2D, x and y are one
+   vector of two doubles (SSE2, part of x86-64). Each atom's state is
+   copied to local variables and back: the per-atom arrays might alias as
+   far as the compiler knows, which would force a reload after every store.
 ------------------------------------------------------------------------- */
 
 namespace {
+typedef double double2 __attribute__((vector_size(2 * sizeof(double))));
+
+// an atom's DIM components as N values of type T
+template <int DIM> struct Lanes {
+  using T = double;
+  static constexpr int N = DIM;
+};
+template <> struct Lanes<2> {
+  using T = double2;
+  static constexpr int N = 1;
+};
+
 template <int DIM> struct State {
-  double x[DIM], v[DIM], a[DIM], h[granwave::GEAR5_NHIGH][DIM];
+  using T = typename Lanes<DIM>::T;
+  static constexpr int N = Lanes<DIM>::N;
+  static constexpr int W = sizeof(T) / sizeof(double);
+  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N];
+
+  static void load(T *dst, const double *src)
+  {
+    for (int l = 0; l < N; l++) memcpy(&dst[l], src + l * W, sizeof(T));
+  }
+  static void store(double *dst, const T *src)
+  {
+    for (int l = 0; l < N; l++) memcpy(dst + l * W, &src[l], sizeof(T));
+  }
   State(const double *xi, const double *vi, const double *ai, const double *hi)
   {
-    for (int d = 0; d < DIM; d++) {
-      x[d] = xi[d];
-      v[d] = vi[d];
-      a[d] = ai[d];
-      for (int k = 0; k < granwave::GEAR5_NHIGH; k++) h[k][d] = hi[3 * k + d];
-    }
+    load(x, xi);
+    load(v, vi);
+    load(a, ai);
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) load(h[k], hi + 3 * k);
   }
   void store(double *xi, double *vi, double *ai, double *hi) const
   {
-    for (int d = 0; d < DIM; d++) {
-      xi[d] = x[d];
-      vi[d] = v[d];
-      ai[d] = a[d];
-      for (int k = 0; k < granwave::GEAR5_NHIGH; k++) hi[3 * k + d] = h[k][d];
-    }
+    store(xi, x);
+    store(vi, v);
+    store(ai, a);
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) store(hi + 3 * k, h[k]);
+  }
+  // 1 for the components that are integrated, 0 for the held ones
+  // (built in registers: a vector load of values just stored one by one
+  // would stall on store forwarding)
+  static void free_components(int mask, const int *held, T *on)
+  {
+    auto flag = [&](int d) { return (mask & held[d]) ? 0.0 : 1.0; };
+    if constexpr (W == 2)
+      on[0] = T{flag(0), flag(1)};
+    else
+      for (int d = 0; d < DIM; d++) on[d] = flag(d);
   }
 };
 }    // namespace
 
 template <int DIM> void FixGear5::predict()
 {
+  using S = State<DIM>;
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
@@ -232,11 +264,11 @@ template <int DIM> void FixGear5::predict()
     if (!(mask[i] & gbit)) continue;
     // atoms created during the run (create_attribute)
     if (high[i][FLAG] == 0.0) initialise(i);
-    State<DIM> s(x[i], v[i], accel[i], high[i]);
-    double on[DIM];
-    for (int d = 0; d < DIM; d++) on[d] = (mask[i] & held[d]) ? 0.0 : 1.0;
-    for (int d = 0; d < DIM; d++)
-      granwave::gear5_predict<DIM>(c, s.x[d], s.v[d], s.a[d], &s.h[0][d], on[d]);
+    S s(x[i], v[i], accel[i], high[i]);
+    typename S::T on[S::N];
+    S::free_components(mask[i], held, on);
+    for (int l = 0; l < S::N; l++)
+      granwave::gear5_predict<S::N>(c, s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
     s.store(x[i], v[i], accel[i], high[i]);
   }
 }
@@ -245,6 +277,7 @@ template <int DIM> void FixGear5::predict()
 
 template <int DIM> void FixGear5::correct()
 {
+  using S = State<DIM>;
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -259,11 +292,12 @@ template <int DIM> void FixGear5::correct()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & gbit)) continue;
     const double fm = ftm2v * inverse_mass(i);
-    State<DIM> s(x[i], v[i], accel[i], high[i]);
-    double on[DIM];
-    for (int d = 0; d < DIM; d++) on[d] = (mask[i] & held[d]) ? 0.0 : 1.0;
-    for (int d = 0; d < DIM; d++)
-      granwave::gear5_correct<DIM>(c, fm * f[i][d], s.x[d], s.v[d], s.a[d], &s.h[0][d], on[d]);
+    S s(x[i], v[i], accel[i], high[i]);
+    typename S::T on[S::N], fi[S::N];
+    S::free_components(mask[i], held, on);
+    S::load(fi, f[i]);
+    for (int l = 0; l < S::N; l++)
+      granwave::gear5_correct<S::N>(c, fm * fi[l], s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
     s.store(x[i], v[i], accel[i], high[i]);
   }
 }

@@ -22,8 +22,6 @@
 #ifndef GRANWAVE_GEAR5_KERNEL_H
 #define GRANWAVE_GEAR5_KERNEL_H
 
-#include <cmath>
-
 namespace granwave {
 
 // Gear's c0 for the six-value method: 3/20 (default, see doc/fix_gear5.rst
@@ -66,37 +64,37 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
 
 // h[0] = x''', h[S] = x'''', h[2S] = x^(5) of one component: S = 1 for a
 // plain array, S = 3 when the x, y, z components of each derivative are
-// interleaved (fix gear5's per-atom layout).
+// interleaved (fix gear5's per-atom layout). T is double, or a GCC vector
+// of doubles (vector_size) that carries several components at once: the
+// same operations, each exactly rounded, so the results are identical.
 
 // Taylor step of all six values; in place works because each line reads
 // only values of higher order that are still the old ones. With on = 0
 // (a held component) every value stays exactly what it is: the increments
 // are scaled by 0 or 1, both exact, so free and held components share one
-// branch-free loop that the compiler vectorises over x and y.
-template <int S = 1>
-inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double &a, double *h,
-                          double on = 1.0)
+// branch-free code path.
+template <int S = 1, class T = double>
+inline void gear5_predict(const Gear5Coeffs &c, T &x, T &v, T &a, T *h, T on = T{} + 1.0)
 {
-  const double s = on;
-  x += s * (c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S])))));
-  v += s * (c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S]))));
-  a += s * (c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S])));
-  h[0] += s * (c.dt * (h[S] + c.h2 * h[2 * S]));
-  h[S] += s * (c.dt * h[2 * S]);
+  x += on * (c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S])))));
+  v += on * (c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S]))));
+  a += on * (c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S])));
+  h[0] += on * (c.dt * (h[S] + c.h2 * h[2 * S]));
+  h[S] += on * (c.dt * h[2 * S]);
 }
 
-inline double gear5_flush(double value, double tiny)
+template <class T> inline T gear5_flush(T value, double tiny)
 {
-  return std::fabs(value) < tiny ? 0.0 : value;
+  return (value < tiny && value > -tiny) ? T{} : value;
 }
 
 // Correction from the acceleration evaluated at the predicted state. With
 // on = 0 the correction is zero: x, v and a keep their values exactly.
-template <int S = 1>
-inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double &a,
-                          double *h, double on = 1.0)
+template <int S = 1, class T = double>
+inline void gear5_correct(const Gear5Coeffs &c, T a_new, T &x, T &v, T &a, T *h,
+                          T on = T{} + 1.0)
 {
-  const double delta = on * (a_new - a);
+  const T delta = on * (a_new - a);
   x += c.k0 * delta;
   v += c.k1 * delta;
   a = on != 0.0 ? a_new : a;
