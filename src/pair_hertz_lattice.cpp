@@ -102,9 +102,16 @@ template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void PairHertzLattice:
   const double *radius = atom->radius;
   const int nlocal = atom->nlocal;
 
-  for (const Bond &b : bonds) {
-    const int i = b.i;
-    const int j = b.j;
+  // one shared entry of constants (stride 0) when all bonds have the same
+  const Bond *bond = bonds.data();
+  const BondCoeffs *coeffs = bond_coeffs.data();
+  const int nbonds = static_cast<int>(bonds.size());
+  const int stride = bond_coeffs.size() > 1 ? 1 : 0;
+
+  for (int n = 0; n < nbonds; ++n) {
+    const int i = bond[n].i;
+    const int j = bond[n].j;
+    const BondCoeffs &b = coeffs[n * stride];
     const double *xi = x[i], *xj = x[j];
     double del[3] = {0.0, 0.0, 0.0}, vij[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < DIM; ++k) del[k] = xi[k] - xj[k];
@@ -278,6 +285,7 @@ void PairHertzLattice::build_bond_list()
   const int newton_pair = force->newton_pair;
 
   bonds.clear();
+  bond_coeffs.clear();
   for (int i = 0; i < nlocal; ++i)
     for (int n = 0; n < fix_bonds->npartner[i]; ++n) {
       const tagint jtag = fix_bonds->partner[i][n];
@@ -289,9 +297,19 @@ void PairHertzLattice::build_bond_list()
       const int itype = type[i];
       const int jtype = type[j];
       const double meff = effective_mass(rmass[i], rmass[j]);
-      bonds.push_back({i, j, hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
-                       gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff});
+      bonds.push_back({i, j});
+      bond_coeffs.push_back({hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
+                             gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff});
     }
+
+  // a monodisperse packing needs one set of constants, not one per bond
+  const BondCoeffs *c = bond_coeffs.data();
+  const bool uniform = std::all_of(c, c + bond_coeffs.size(), [c](const BondCoeffs &b) {
+    return b.g == c->g && b.cn == c->cn && b.cs == c->cs;
+  });
+  if (uniform && !bond_coeffs.empty()) bond_coeffs.resize(1);
+  bonds.shrink_to_fit();
+  bond_coeffs.shrink_to_fit();
   bonds_ncalls = neighbor->ncalls;
 }
 
@@ -511,7 +529,8 @@ double PairHertzLattice::single(int i, int j, int itype, int jtype, double rsq,
 
 double PairHertzLattice::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(bonds.capacity()) * sizeof(Bond);
+  return Pair::memory_usage() + static_cast<double>(bonds.capacity()) * sizeof(Bond) +
+         static_cast<double>(bond_coeffs.capacity()) * sizeof(BondCoeffs);
 }
 
 /* ----------------------------------------------------------------------

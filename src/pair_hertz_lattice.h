@@ -67,13 +67,17 @@ class PairHertzLattice : public Pair {
   double maxrad;    // largest atom radius, sets the ghost cutoff
   class FixLatticeBonds *fix_bonds;
 
-  // bonds this proc computes, with the per-pair constants of the force law;
-  // valid for one neighbor build (local indices change at reneighboring)
+  // bonds this proc computes and the constants of their force law, one
+  // entry per bond or a single one shared by all; valid for one neighbor
+  // build (local indices change at reneighboring)
   struct Bond {
     int i, j;
+  };
+  struct BondCoeffs {
     double g, cn, cs;    // Y sqrt(Reff), gamma_n m_eff, gamma_s m_eff
   };
   std::vector<Bond> bonds;
+  std::vector<BondCoeffs> bond_coeffs;
   bigint bonds_ncalls;    // neighbor->ncalls when bonds was built
 
   void allocate();
