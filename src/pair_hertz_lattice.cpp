@@ -286,6 +286,7 @@ void PairHertzLattice::build_bond_list()
 
   bonds.clear();
   bond_coeffs.clear();
+  bool uniform = true;
   for (int i = 0; i < nlocal; ++i)
     for (int n = 0; n < fix_bonds->npartner[i]; ++n) {
       const tagint jtag = fix_bonds->partner[i][n];
@@ -298,16 +299,18 @@ void PairHertzLattice::build_bond_list()
       const int jtype = type[j];
       const double meff = effective_mass(rmass[i], rmass[j]);
       bonds.push_back({i, j});
-      bond_coeffs.push_back({hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
-                             gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff});
+      // a monodisperse packing needs one set of constants, not one per
+      // bond: per-bond entries start with the first bond that differs
+      const BondCoeffs c = {hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
+                            gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff};
+      if (uniform && !bond_coeffs.empty() &&
+          (c.g != bond_coeffs[0].g || c.cn != bond_coeffs[0].cn || c.cs != bond_coeffs[0].cs)) {
+        uniform = false;
+        bond_coeffs.resize(bonds.size() - 1, bond_coeffs[0]);
+      }
+      if (!uniform || bond_coeffs.empty()) bond_coeffs.push_back(c);
     }
 
-  // a monodisperse packing needs one set of constants, not one per bond
-  const BondCoeffs *c = bond_coeffs.data();
-  const bool uniform = std::all_of(c, c + bond_coeffs.size(), [c](const BondCoeffs &b) {
-    return b.g == c->g && b.cn == c->cn && b.cs == c->cs;
-  });
-  if (uniform && !bond_coeffs.empty()) bond_coeffs.resize(1);
   bonds.shrink_to_fit();
   bond_coeffs.shrink_to_fit();
   bonds_ncalls = neighbor->ncalls;

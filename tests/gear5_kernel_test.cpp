@@ -175,3 +175,30 @@ TEST(Gear5Kernel, DecayingDerivativesNeverSubnormal)
     }
   }
 }
+
+// fix gear5 runs the kernel on (x, y) pairs as a GCC vector of two doubles
+// and scales held components by 0: both must give exactly the scalar
+// results, and a held component must keep every value bit for bit.
+TEST(Gear5Kernel, VectorAndHeldComponentsExact)
+{
+  typedef double double2 __attribute__((vector_size(2 * sizeof(double))));
+  const auto coeffs = granwave::gear5_coeffs(5e-7, GEAR5_C0_3_20);
+  State s[2] = {{1e-3, 0.02, {-9.81, 3e3, -2e8, 5e13}}, {-2e-4, -0.5, {1.5, -7e2, 4e7, -1e12}}};
+  const State held = s[1];
+  double2 x = {s[0].x, s[1].x}, v = {s[0].v, s[1].v}, d[4];
+  for (int k = 0; k < 4; ++k) d[k] = double2{s[0].d[k], s[1].d[k]};
+  const double2 on = {1.0, 0.0};
+  for (int n = 1; n <= 1000; ++n) {
+    const double a_new = -9.81 + 1e3 * std::sin(1e4 * n * 5e-7) - 4e6 * s[0].x;
+    granwave::gear5_predict(coeffs, s[0].x, s[0].v, s[0].d[0], &s[0].d[1]);
+    granwave::gear5_correct(coeffs, a_new, s[0].x, s[0].v, s[0].d[0], &s[0].d[1]);
+    granwave::gear5_predict(coeffs, x, v, d[0], &d[1], on);
+    granwave::gear5_correct(coeffs, double2{a_new, 123.0}, x, v, d[0], &d[1], on);
+  }
+  EXPECT_EQ(x[0], s[0].x);
+  EXPECT_EQ(v[0], s[0].v);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(d[k][0], s[0].d[k]);
+  EXPECT_EQ(x[1], held.x);
+  EXPECT_EQ(v[1], held.v);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(d[k][1], held.d[k]);
+}
