@@ -167,49 +167,138 @@ void FixGear5::initialise(int i)
 
 /* ---------------------------------------------------------------------- */
 
-double FixGear5::inverse_mass(int i) const
-{
-  return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixGear5::initial_integrate(int /*vflag*/)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const int dimension = domain->dimension;
-
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    // atoms created during the run (create_attribute)
-    if (high[i][FLAG] == 0.0) initialise(i);
-    for (int d = 0; d < dimension; d++)
-      if (!(mask[i] & held_bits[d]))
-        granwave::gear5_predict<3>(coeffs, x[i][d], v[i][d], accel[i][d], &high[i][d]);
-  }
+  if (domain->dimension == 2)
+    predict<2>();
+  else
+    predict<3>();
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::final_integrate()
 {
+  if (domain->dimension == 2)
+    correct<2>();
+  else
+    correct<3>();
+}
+
+/* ----------------------------------------------------------------------
+   held components go through the same arithmetic with a zero increment,
+   so all components of an atom take one code path; in 2D, x and y are one
+   vector of two doubles (SSE2, part of x86-64). Each atom's state is
+   copied to local variables and back: the per-atom arrays might alias as
+   far as the compiler knows, which would force a reload after every store.
+------------------------------------------------------------------------- */
+
+namespace {
+typedef double double2 __attribute__((vector_size(2 * sizeof(double))));
+
+// an atom's DIM components as N values of type T
+template <int DIM> struct Lanes {
+  using T = double;
+  static constexpr int N = DIM;
+};
+template <> struct Lanes<2> {
+  using T = double2;
+  static constexpr int N = 1;
+};
+
+template <int DIM> struct State {
+  using T = typename Lanes<DIM>::T;
+  static constexpr int N = Lanes<DIM>::N;
+  static constexpr int W = sizeof(T) / sizeof(double);
+  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N];
+
+  static void load(T *dst, const double *src)
+  {
+    for (int l = 0; l < N; l++) memcpy(&dst[l], src + l * W, sizeof(T));
+  }
+  static void store(double *dst, const T *src)
+  {
+    for (int l = 0; l < N; l++) memcpy(dst + l * W, &src[l], sizeof(T));
+  }
+  State(const double *xi, const double *vi, const double *ai, const double *hi)
+  {
+    load(x, xi);
+    load(v, vi);
+    load(a, ai);
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) load(h[k], hi + 3 * k);
+  }
+  void store(double *xi, double *vi, double *ai, double *hi) const
+  {
+    store(xi, x);
+    store(vi, v);
+    store(ai, a);
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) store(hi + 3 * k, h[k]);
+  }
+  // 1 for the components that are integrated, 0 for the held ones
+  // (built in registers: a vector load of values just stored one by one
+  // would stall on store forwarding)
+  static void free_components(int mask, const int *held, T *on)
+  {
+    auto flag = [&](int d) { return (mask & held[d]) ? 0.0 : 1.0; };
+    if constexpr (W == 2)
+      on[0] = T{flag(0), flag(1)};
+    else
+      for (int d = 0; d < DIM; d++) on[d] = flag(d);
+  }
+};
+}    // namespace
+
+template <int DIM> void FixGear5::predict()
+{
+  using S = State<DIM>;
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const granwave::Gear5Coeffs c = coeffs;
+  const int gbit = groupbit;
+  int held[DIM];
+  for (int d = 0; d < DIM; d++) held[d] = held_bits[d];
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & gbit)) continue;
+    // atoms created during the run (create_attribute)
+    if (high[i][FLAG] == 0.0) initialise(i);
+    S s(x[i], v[i], accel[i], high[i]);
+    typename S::T on[S::N];
+    S::free_components(mask[i], held, on);
+    for (int l = 0; l < S::N; l++)
+      granwave::gear5_predict<S::N>(c, s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
+    s.store(x[i], v[i], accel[i], high[i]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int DIM> void FixGear5::correct()
+{
+  using S = State<DIM>;
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  int *mask = atom->mask;
+  const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const int dimension = domain->dimension;
+  const double ftm2v = force->ftm2v;
+  const granwave::Gear5Coeffs c = coeffs;
+  const int gbit = groupbit;
+  int held[DIM];
+  for (int d = 0; d < DIM; d++) held[d] = held_bits[d];
 
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double fm = force->ftm2v * inverse_mass(i);
-    for (int d = 0; d < dimension; d++)
-      if (!(mask[i] & held_bits[d]))
-        granwave::gear5_correct<3>(coeffs, fm * f[i][d], x[i][d], v[i][d], accel[i][d],
-                                   &high[i][d]);
+    if (!(mask[i] & gbit)) continue;
+    const double fm = ftm2v * inverse_mass(i);
+    S s(x[i], v[i], accel[i], high[i]);
+    typename S::T on[S::N], fi[S::N];
+    S::free_components(mask[i], held, on);
+    S::load(fi, f[i]);
+    for (int l = 0; l < S::N; l++)
+      granwave::gear5_correct<S::N>(c, fm * fi[l], s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
+    s.store(x[i], v[i], accel[i], high[i]);
   }
 }
 

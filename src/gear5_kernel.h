@@ -64,34 +64,40 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
 
 // h[0] = x''', h[S] = x'''', h[2S] = x^(5) of one component: S = 1 for a
 // plain array, S = 3 when the x, y, z components of each derivative are
-// interleaved (fix gear5's per-atom layout).
+// interleaved (fix gear5's per-atom layout). T is double, or a GCC vector
+// of doubles (vector_size) that carries several components at once: the
+// same operations, each exactly rounded, so the results are identical.
 
 // Taylor step of all six values; in place works because each line reads
-// only values of higher order that are still the old ones.
-template <int S = 1>
-inline void gear5_predict(const Gear5Coeffs &c, double &x, double &v, double &a, double *h)
+// only values of higher order that are still the old ones. With on = 0
+// (a held component) every value stays exactly what it is: the increments
+// are scaled by 0 or 1, both exact, so free and held components share one
+// branch-free code path.
+template <int S = 1, class T = double>
+inline void gear5_predict(const Gear5Coeffs &c, T &x, T &v, T &a, T *h, T on = T{} + 1.0)
 {
-  x += c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S]))));
-  v += c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S])));
-  a += c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S]));
-  h[0] += c.dt * (h[S] + c.h2 * h[2 * S]);
-  h[S] += c.dt * h[2 * S];
+  x += on * (c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S])))));
+  v += on * (c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S]))));
+  a += on * (c.dt * (h[0] + c.h2 * (h[S] + c.h3 * h[2 * S])));
+  h[0] += on * (c.dt * (h[S] + c.h2 * h[2 * S]));
+  h[S] += on * (c.dt * h[2 * S]);
 }
 
-inline double gear5_flush(double value, double tiny)
+template <class T> inline T gear5_flush(T value, double tiny)
 {
-  return (value < tiny && value > -tiny) ? 0.0 : value;
+  return (value < tiny && value > -tiny) ? T{} : value;
 }
 
-// Correction from the acceleration evaluated at the predicted state.
-template <int S = 1>
-inline void gear5_correct(const Gear5Coeffs &c, double a_new, double &x, double &v, double &a,
-                          double *h)
+// Correction from the acceleration evaluated at the predicted state. With
+// on = 0 the correction is zero: x, v and a keep their values exactly.
+template <int S = 1, class T = double>
+inline void gear5_correct(const Gear5Coeffs &c, T a_new, T &x, T &v, T &a, T *h,
+                          T on = T{} + 1.0)
 {
-  const double delta = a_new - a;
+  const T delta = on * (a_new - a);
   x += c.k0 * delta;
   v += c.k1 * delta;
-  a = a_new;
+  a = on != 0.0 ? a_new : a;
   h[0] = gear5_flush(h[0] + c.k3 * delta, c.tiny3);
   h[S] = gear5_flush(h[S] + c.k4 * delta, c.tiny4);
   h[2 * S] = gear5_flush(h[2 * S] + c.k5 * delta, c.tiny5);
