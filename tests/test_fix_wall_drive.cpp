@@ -44,45 +44,52 @@ group inner subtract all left
 
 }    // namespace
 
-TEST_F(LammpsTest, SineDriveMatchesFixMoveWiggle)
+// Fixture with fresh LAMMPS instances per trajectory, for comparisons.
+class WallDriveTest : public LammpsTest {
+ protected:
+  // x and v, by tag, after SCENE and then commands in a fresh instance;
+  // settings are run before SCENE (e.g. its index variables)
+  std::pair<std::vector<double>, std::vector<double>> trajectory(const std::string &commands,
+                                                                 const std::string &settings = "")
+  {
+    TearDown();
+    SetUp();
+    run(settings);
+    run(SCENE);
+    run(commands);
+    return {gather(lmp, "x"), gather(lmp, "v")};
+  }
+};
+
+TEST_F(WallDriveTest, SineDriveMatchesFixMoveWiggle)
 {
   // Reference: stock fix move wiggle on the wall (it integrates y itself).
   // fix move leaves v = 0 at step 0 where the sine has v = A w, which only
   // matters through velocity damping: compare without it, to the bit.
-  run("variable gamma_n index 0");
-  run(SCENE);
-  run("fix drive left move wiggle 1e-5 NULL NULL 0.001 units box\n"
-      "fix nve inner nve\n"
-      "run 300");
-  const auto xref = gather(lmp, "x"), vref = gather(lmp, "v");
-
-  TearDown();
-  SetUp();
-  run("variable gamma_n index 0");
-  run(SCENE);
-  run("fix nve all nve\n"
-      "fix drive left wall/drive x sine 1e-5 1000\n"
-      "run 300");
-  EXPECT_EQ(gather(lmp, "x"), xref);
-  EXPECT_EQ(gather(lmp, "v"), vref);
+  const std::string undamped = "variable gamma_n index 0";
+  const auto ref = trajectory("fix drive left move wiggle 1e-5 NULL NULL 0.001 units box\n"
+                              "fix nve inner nve\n"
+                              "run 300",
+                              undamped);
+  const auto got = trajectory("fix nve all nve\n"
+                              "fix drive left wall/drive x sine 1e-5 1000\n"
+                              "run 300",
+                              undamped);
+  EXPECT_EQ(got.first, ref.first);
+  EXPECT_EQ(got.second, ref.second);
 }
 
-TEST_F(LammpsTest, DriveWinsWhateverTheFixOrder)
+TEST_F(WallDriveTest, DriveWinsWhateverTheFixOrder)
 {
   // wall/drive defined before the integrator: same result as after it
-  run(SCENE);
-  run("fix drive left wall/drive x sine 1e-5 1000\n"
-      "fix nve all nve\n"
-      "run 200");
-  const auto xa = gather(lmp, "x"), va = gather(lmp, "v");
-  TearDown();
-  SetUp();
-  run(SCENE);
-  run("fix nve all nve\n"
-      "fix drive left wall/drive x sine 1e-5 1000\n"
-      "run 200");
-  EXPECT_EQ(gather(lmp, "x"), xa);
-  EXPECT_EQ(gather(lmp, "v"), va);
+  const auto before = trajectory("fix drive left wall/drive x sine 1e-5 1000\n"
+                                 "fix nve all nve\n"
+                                 "run 200");
+  const auto after = trajectory("fix nve all nve\n"
+                                "fix drive left wall/drive x sine 1e-5 1000\n"
+                                "run 200");
+  EXPECT_EQ(before.first, after.first);
+  EXPECT_EQ(before.second, after.second);
 }
 
 TEST_F(LammpsTest, StepIsInPlaceFromTheFirstForceEvaluation)
