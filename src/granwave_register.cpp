@@ -37,46 +37,46 @@ const char *const AUTHOR = "granwave developers";
 
 void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc regfunc)
 {
-  const char *version = static_cast<LAMMPS *>(lmp)->version;
   lammpsplugin_t plugin;
+  plugin.version = static_cast<LAMMPS *>(lmp)->version;
+  plugin.author = AUTHOR;
+  plugin.handle = handle;
 
   auto add = [&](const char *style, const char *name, const char *info) {
-    plugin.version = version;
     plugin.style = style;
     plugin.name = name;
     plugin.info = info;
-    plugin.author = AUTHOR;
-    plugin.handle = handle;
     (*regfunc)(&plugin, lmp);
   };
+  // pairs are created from (lmp), fixes and computes from (lmp, narg, arg)
+  auto pair = [&](lammpsplugin_factory1 *creator, const char *name, const char *info) {
+    plugin.creator.v1 = creator;
+    add("pair", name, info);
+  };
+  auto styled = [&](const char *style, lammpsplugin_factory2 *creator, const char *name,
+                    const char *info) {
+    plugin.creator.v2 = creator;
+    add(style, name, info);
+  };
 
-  plugin.creator.v2 = &styled_creator<FixGear5>;
-  add("fix", "gear5", "granwave fifth-order Gear predictor-corrector with constrained components");
-
-  plugin.creator.v2 = &styled_creator<FixWallDrive>;
-  add("fix", "wall/drive", "granwave prescribed step or sine motion of a wall group");
-
-  plugin.creator.v1 = &pair_creator<PairHertzLattice>;
-  add("pair", "hertz/lattice", "granwave Hertz contacts with dissipation over a frozen bond topology");
-
-  plugin.creator.v2 = &styled_creator<FixEnergyLedger>;
-  add("fix", "energy/ledger", "granwave energy balance: work, dissipation, numerical residual");
-
-  plugin.creator.v2 = &styled_creator<FixStabilityGuard>;
-  add("fix", "stability/guard", "granwave time-step advice and guards against a run going bad");
-
-  plugin.creator.v2 = &styled_creator<FixLatticeBonds>;
-  add("fix", "LATTICE_BONDS", "granwave internal: frozen bond topology of pair hertz/lattice");
-
-  plugin.creator.v2 = &styled_creator<ComputeWaveFront>;
-  add("compute", "wave/front", "granwave per-layer position of the largest total energy");
-
-  plugin.creator.v2 = &styled_creator<FixFrontSpeed>;
-  add("fix", "front/speed", "granwave per-layer least-squares velocity of the wave front");
-
-  plugin.creator.v2 = &styled_creator<FixLockin>;
-  add("fix", "lockin", "granwave per-atom acceleration amplitude and phase at a drive frequency");
-
-  plugin.creator.v2 = &styled_creator<ComputeContactLocal>;
-  add("compute", "contact/local", "granwave per-bond overlap, force and direction of hertz/lattice");
+  pair(&pair_creator<PairHertzLattice>, "hertz/lattice",
+       "granwave Hertz contacts with dissipation over a frozen bond topology");
+  styled("fix", &styled_creator<FixLatticeBonds>, "LATTICE_BONDS",
+         "granwave internal: frozen bond topology of pair hertz/lattice");
+  styled("fix", &styled_creator<FixGear5>, "gear5",
+         "granwave fifth-order Gear predictor-corrector with constrained components");
+  styled("fix", &styled_creator<FixWallDrive>, "wall/drive",
+         "granwave prescribed step or sine motion of a wall group");
+  styled("compute", &styled_creator<ComputeWaveFront>, "wave/front",
+         "granwave per-layer position of the largest total energy");
+  styled("fix", &styled_creator<FixFrontSpeed>, "front/speed",
+         "granwave per-layer least-squares velocity of the wave front");
+  styled("fix", &styled_creator<FixLockin>, "lockin",
+         "granwave per-atom acceleration amplitude and phase at a drive frequency");
+  styled("compute", &styled_creator<ComputeContactLocal>, "contact/local",
+         "granwave per-bond overlap, force and direction of hertz/lattice");
+  styled("fix", &styled_creator<FixEnergyLedger>, "energy/ledger",
+         "granwave energy balance: work, dissipation, numerical residual");
+  styled("fix", &styled_creator<FixStabilityGuard>, "stability/guard",
+         "granwave time-step advice and guards against a run going bad");
 }
