@@ -7,7 +7,7 @@ damping force jumps at contact onset); pair granular + fix nve gives the
 errors of hertz/lattice + fix nve; Gear-5 continuing the equilibrated
 restart (in.pulse's path) gives the pulse of Gear-5 started from the set-up
 forces, because the wall/drive step restarts its derivative history; the
-ledger residual stays below 1 % of the turnover at the end.
+ledger, sampled every step, closes to 1e-4 of the turnover at the end.
 usage: check_work_precision.py BENCH_SCRIPT"""
 import csv
 import os
@@ -66,5 +66,5 @@ assert fresh < 1e-3 and abs(restarted - fresh) <= 1e-9 * fresh
 for scene in ("step", "sine"):
     final = [r for r in ledger if r["scene"] == scene][-1]
     print("ledger %s: t = %s s, residual / turnover %s" % (scene, final["time"], final["relative"]))
-    assert abs(float(final["relative"])) < 1e-2
+    assert abs(float(final["relative"])) < 1e-4
 print("PASS")
