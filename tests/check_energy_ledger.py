@@ -29,6 +29,9 @@ def thermo(log):
 
 
 def ledger(tmp, np_=1, **kw):
+    # Y of the bounds' measurement (sine, no damping: 9.4e-6 at dt 5e-7), not
+    # the scene's calibrated in.params value (8.2e7 Pa gives 1.06e-5)
+    kw.setdefault("Y", 1e8)
     return thermo(dc.run("energy_ledger.lmp", tmp, np_, inputs=inputs, **kw))
 
 

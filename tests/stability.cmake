@@ -13,7 +13,7 @@ guard_error(dt_beyond_limit
             -var dt 8e-6)
 guard_error(overlap_dt_beyond_limit
             "overlap of atoms [0-9]+ and [0-9]+ is 0.1[0-9]* of the smaller radius \\(limit 0.1\\) at step 14; likely cause: time step 8e-06"
-            -var dt 8e-6 -var every 1 -var guardargs "overlap 0.1")
+            -var dt 8e-6 -var every 1 -var guardargs "overlap 0.1" -var Y 1e8)
 guard_error(heavy_damping
             "energy grows without a source at step [0-9]+: .*likely cause: time step 1e-06 too large"
             -var dt 1e-6 -var gamma_n 1e5 -var gamma_s 1e5)
