@@ -143,7 +143,7 @@ def markdown(size, sc, res, figs, timings):
     lines = [
         "# granwave: S. Melin, PRE 49, 2353 (1994), `%s` run" % size, "",
         "Pulses on %d x %d packings (half height %d x %d), drives on %d x %d over %g s; "
-        "D = 1 mm, Y = 1e8 Pa, dt = 5e-7 s (doc/calibration.md). All numbers below were "
+        "D = 1 mm, Y = 8.2e7 Pa, dt = 5e-7 s (doc/calibration.md). All numbers below were "
         "measured by this run (tools/paper %s); the paper's own values are qualitative."
         % (sc["NX"], sc["NY"], sc["NX"], sc["NY"] // 2, sc["DNX"], sc["DNY"], sc["duration"],
            size), "",
