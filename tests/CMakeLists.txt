@@ -35,11 +35,17 @@ endfunction()
 
 # Bad input: the deck must stop with an "ERROR:" line matching REGEX and a
 # non-zero exit, and must not crash (tests/expect_error.sh checks all three).
+# Each runs in its own build directory, so nothing is written into the source
+# tree; decks find tests/decks and inputs/ through -var decks and -var inputs.
 function(granwave_error_test name deck regex)
+  set(rundir ${CMAKE_CURRENT_BINARY_DIR}/runs/${name})
+  file(MAKE_DIRECTORY ${rundir})
   add_test(NAME ${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${regex}" ${GRANWAVE_LMP}
-                   -in ${deck} -log none ${ARGN})
-  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+                   -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck} -log none
+                   -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks
+                   -var inputs ${PROJECT_SOURCE_DIR}/inputs ${ARGN})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${rundir})
 endfunction()
 
 # A python checker (tests/check_*.py, using tests/deckcheck.py) that runs the

@@ -42,5 +42,5 @@ hertz_lattice_bad(too_many_partners "more than 12 partners" -var pairopts "toler
 # the falling sphere of the test lattice touches an unbonded one at step 120
 granwave_error_test(pair_hertz_lattice_unbonded_error hertz_lattice_run.lmp
                     "1 non-bonded pairs in contact at step 120"
-                    -var decks . -var out unbonded_error -var n1 200
+                    -var out unbonded_error -var n1 200
                     -var pairopts "unbonded error check 10")
