@@ -46,7 +46,8 @@ with tempfile.TemporaryDirectory() as tmp:
     for name, kw in (("zero gravity", dict(g=0)), ("open gaps", dict(P=0.1, nrun=2000)),
                      ("single row", dict(NY=1)), ("single column", dict(NX=1, drive="none")),
                      ("one atom", dict(NX=1, NY=1, drive="none"))):
-        log = dc.run("energy_ledger.lmp", tmp, inputs=inputs, **kw)
+        # residual bounds measured at dt = 5e-7 s
+        log = dc.run("energy_ledger.lmp", tmp, inputs=inputs, dt=5e-7, **kw)
         rows = ledger_rows(log)
         worst = max(abs(r[9]) for r in rows)
         froze = int(re.search(r"froze (\d+) bonds", log).group(1))

@@ -24,7 +24,8 @@ def last_residual(log):
 
 
 with tempfile.TemporaryDirectory() as tmp:
-    log = dc.run("stability_guard.lmp", tmp, inputs=inputs)
+    # the advice and drift bounds below were measured at dt = 5e-7 s
+    log = dc.run("stability_guard.lmp", tmp, inputs=inputs, dt=5e-7)
     advice = re.search(r"omega_max dt = ([0-9.e-]+)\)", log)
     print(advice.group(0))
     assert "WARNING: Fix stability/guard" not in log
@@ -36,8 +37,8 @@ with tempfile.TemporaryDirectory() as tmp:
     print(warning.group(0), "; final |R|/turnover %.3g" % abs(last_residual(log)))
     assert warning and abs(last_residual(log)) < 1e-2
 
-    log = dc.run("stability_guard.lmp", tmp, inputs=inputs, gamma_n=0, gamma_s=0, nrun=20000,
-                 every=100)
+    log = dc.run("stability_guard.lmp", tmp, inputs=inputs, dt=5e-7, gamma_n=0, gamma_s=0,
+                 nrun=20000, every=100)
     drift = last_residual(log)
     print("no damping, 20000 steps at dt 5e-7: residual / turnover %.3g" % drift)
     assert abs(drift) < 1e-5

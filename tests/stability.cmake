@@ -19,7 +19,7 @@ guard_error(heavy_damping
             -var dt 1e-6 -var gamma_n 1e5 -var gamma_s 1e5)
 guard_error(pulse_half_diameter
             "overlap of atoms [0-9]+ and [0-9]+ is .* at step 0; dt = 5e-07 is below the stable estimate .*check the load"
-            -var A 5e-4)
+            -var A 5e-4 -var dt 5e-7)
 guard_error(unknown_keyword "unknown keyword foo" -var guardargs foo)
 guard_error(no_such_ledger "fix ID nosuch does not exist" -var guardargs "energy nosuch 0.1")
 guard_error(bad_every "N 0: must be > 0" -var every 0)

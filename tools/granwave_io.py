@@ -6,9 +6,21 @@ that the analyses share.
   read_front(path)   fix ave/time vector file of compute wave/front: (steps, x[frame, row])
   read_speed(path)   in.pulse's per-row fix front/speed table: (row, v, v_error, samples)
   read_local(path)   dump local of compute contact/local: (id1, id2, overlap, force, angle) rows
+  read_timestep(log) the time step a run used, from its LAMMPS log
   lattice(x, y, nx)  atom indices as idx[row, column] (row 0 lowest, columns by x)
 """
+import re
+
 import numpy as np
+
+
+def read_timestep(path):
+    """Time step of the last `timestep` command a LAMMPS log echoes."""
+    with open(path) as f:
+        values = re.findall(r"^timestep\s+([-+0-9.eE]+)\s*$", f.read(), re.M)
+    if not values:
+        raise ValueError("no timestep command in " + path)
+    return float(values[-1])
 
 
 def read_dump(path):

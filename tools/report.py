@@ -9,11 +9,10 @@ import numpy as np
 
 import analysis as an
 import figures as fg
-from granwave_io import read_dump, read_front, read_local, read_speed
+from granwave_io import read_dump, read_front, read_local, read_speed, read_timestep
 from pipeline import GRAVITIES, POLY_P, scenes
 
 D = 1e-3      # bead diameter (m), inputs/in.params
-DT = 5e-7     # pulse and drive time step (s)
 ACCEL = 4.905  # drive acceleration amplitude (m/s^2), inputs/in.drive
 
 
@@ -23,9 +22,23 @@ def _by_id(d, key):
     return a
 
 
+def timestep(out, name):
+    """The time step the run NAME used (its log), so steps convert to time."""
+    return read_timestep(os.path.join(out, "logs", name + ".log"))
+
+
+def contact_modulus(out, name):
+    """Y of the run NAME: the first value of the pair_coeff its log echoes."""
+    with open(os.path.join(out, "logs", name + ".log")) as f:
+        return float(re.findall(r"^pair_coeff\s+\*\s+\*\s+([-+0-9.eE]+)\s", f.read(), re.M)[-1])
+
+
 def pulses(out, sc, res):
     def path(name, ext):
         return os.path.join(out, name + ext)
+
+    res["Y"] = contact_modulus(out, sc["mono"])
+    res["dt"] = timestep(out, sc["mono"])
 
     # Fig. 1: contact networks of the equilibrated packings
     panels = []
@@ -42,7 +55,7 @@ def pulses(out, sc, res):
     for key in ("mono", "poly"):
         step, d = read_dump(path(sc[key], ".kemap.dump"))
         panels.append(("%sdisperse, A = 0.01 D" % key, d["x"], d["y"], an.kinetic_energy(d),
-                       step * DT))
+                       step * timestep(out, sc[key])))
     figs.append(fg.kemap(out, panels))
 
     def profile(name):
@@ -88,7 +101,7 @@ def pulses(out, sc, res):
     for label, name in [("mono A = %g D" % A, n) for A, n in sc["amplitudes"].items()] + \
             [("poly A = 0.01 D", sc["poly"])]:
         steps, xf = read_front(path(name, ".front"))
-        tc, v, e, _, _ = an.speed_vs_time(steps, xf, DT, width)
+        tc, v, e, _, _ = an.speed_vs_time(steps, xf, timestep(out, name), width)
         curves.append((label, tc, v, e))
         res["speed_time_" + label.replace(" = ", "").replace(" ", "_")] = dict(
             t=tc.tolist(), v=v.tolist(), first=float(v[0]), last=float(v[-1]),
@@ -110,7 +123,7 @@ def drives(out, sc, res):
         loc = an.localisation(g["f_lock[1]"])
         wall = g["f_lock[1]"][1:, 0]          # left column above the bottom corner
         res["drive_" + key] = dict(
-            cycles=cycles, time=step * DT,
+            cycles=cycles, time=step * timestep(out, name),
             wall_amplitude_error=float(np.max(np.abs(wall / ACCEL - 1))),
             wall_phase_error=float(np.max(np.abs(np.abs(g["f_lock[2]"][1:, 0]) - np.pi))),
             ipr_x=loc["ipr"], ipr_x_smooth=loc["ipr_smooth"], half_fraction_x=loc["half_fraction"],
@@ -121,7 +134,7 @@ def drives(out, sc, res):
         figs.append(fg.amplitude_maps(out, fig_a, label, g))
         figs.append(fg.phase_maps(out, fig_p, label, g))
         if key == "mono":
-            figs.append(fg.displacement_velocity(out, g, step * DT))
+            figs.append(fg.displacement_velocity(out, g, step * timestep(out, name)))
         declines.append((title, g["f_lock[1]"]))
     figs.append(fg.decline(out, declines, D))
     return figs
@@ -143,10 +156,10 @@ def markdown(size, sc, res, figs, timings):
     lines = [
         "# granwave: S. Melin, PRE 49, 2353 (1994), `%s` run" % size, "",
         "Pulses on %d x %d packings (half height %d x %d), drives on %d x %d over %g s; "
-        "D = 1 mm, Y = 8.2e7 Pa, dt = 5e-7 s (doc/calibration.md). All numbers below were "
+        "D = 1 mm, Y = %g Pa, dt = %g s (doc/calibration.md). All numbers below were "
         "measured by this run (tools/paper %s); the paper's own values are qualitative."
         % (sc["NX"], sc["NY"], sc["NX"], sc["NY"] // 2, sc["DNX"], sc["DNY"], sc["duration"],
-           size), "",
+           res["Y"], res["dt"], size), "",
         "Front velocity of a row: fix front/speed's least-squares slope of the front "
         "position (compute wave/front: the bead of maximum kinetic + elastic energy above the "
         "static one) while the front is in 20-80 %% of the width. Depth h = rows above x "
