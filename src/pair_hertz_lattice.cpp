@@ -108,7 +108,46 @@ template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void PairHertzLattice:
   const int nbonds = static_cast<int>(bonds.size());
   const int stride = bond_coeffs.size() > 1 ? 1 : 0;
 
-  for (int n = 0; n < nbonds; ++n) {
+  int n = 0;
+  // 2D without tallies: two bonds per iteration share the packed square
+  // roots and division (hertz_contact_2d_x2), bitwise the scalar forces
+  if constexpr (DIM == 2 && !EVFLAG) {
+    using granwave::double2;
+    // the atom arrays are contiguous rows of 3: (x, y) of atom i at 3 i
+    const double *xa = x[0], *va = v[0];
+    double *fa = f[0];
+    auto get = [](const double *row) {
+      double2 a;
+      memcpy(&a, row, sizeof(a));
+      return a;
+    };
+    auto put = [](double *row, double2 a) { memcpy(row, &a, sizeof(a)); };
+    for (; n + 1 < nbonds; n += 2) {
+      const int i0 = 3 * bond[n].i, j0 = 3 * bond[n].j;
+      const int i1 = 3 * bond[n + 1].i, j1 = 3 * bond[n + 1].j;
+      const BondCoeffs &b0 = coeffs[n * stride], &b1 = coeffs[(n + 1) * stride];
+      const double2 radsum = {radius[bond[n].i] + radius[bond[n].j],
+                              radius[bond[n + 1].i] + radius[bond[n + 1].j]};
+      double2 vij0 = {0.0, 0.0}, vij1 = {0.0, 0.0};
+      if (DAMP) {
+        vij0 = get(va + i0) - get(va + j0);
+        vij1 = get(va + i1) - get(va + j1);
+      }
+      double2 fij0, fij1;
+      if (!granwave::hertz_contact_2d_x2<DAMP>(
+              get(xa + i0) - get(xa + j0), get(xa + i1) - get(xa + j1), radsum,
+              double2{b0.g, b1.g}, double2{b0.cn, b1.cn}, double2{b0.cs, b1.cs}, vij0, vij1,
+              fij0, fij1))
+        continue;
+      // in bond order, so each atom sums its terms as the scalar loop does
+      put(fa + i0, get(fa + i0) + fij0);
+      if (NEWTON_PAIR || j0 < 3 * nlocal) put(fa + j0, get(fa + j0) - fij0);
+      put(fa + i1, get(fa + i1) + fij1);
+      if (NEWTON_PAIR || j1 < 3 * nlocal) put(fa + j1, get(fa + j1) - fij1);
+    }
+  }
+
+  for (; n < nbonds; ++n) {
     const int i = bond[n].i;
     const int j = bond[n].j;
     const BondCoeffs &b = coeffs[n * stride];
