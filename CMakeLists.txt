@@ -36,14 +36,28 @@ target_compile_definitions(granwave_styles PUBLIC
 target_compile_options(granwave_styles PUBLIC -include ${GRANWAVE_COMPAT})
 target_link_libraries(granwave_styles PUBLIC MPI::MPI_CXX fmt::fmt Eigen3::Eigen)
 
+# The four-bond loop of pair hertz/lattice, compiled for AVX2 and chosen at
+# run time on CPUs that have it; everything else stays baseline x86-64. Its
+# own object library: the translation unit sees no LAMMPS header, so no
+# AVX2 copy of a shared inline function can reach the rest of the build.
+set(GRANWAVE_OBJECTS $<TARGET_OBJECTS:granwave_styles>)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_library(granwave_avx2 OBJECT src/hertz_bonds_avx2.cpp)
+  target_include_directories(granwave_avx2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(granwave_avx2 PUBLIC GRANWAVE_AVX2)
+  target_compile_options(granwave_avx2 PRIVATE -mavx2)
+  target_compile_definitions(granwave_styles PUBLIC GRANWAVE_AVX2)
+  list(APPEND GRANWAVE_OBJECTS $<TARGET_OBJECTS:granwave_avx2>)
+endif()
+
 # Plugin for LAMMPS builds with the PLUGIN package; it must not link liblammps,
 # the host process provides it.
-add_library(granwaveplugin MODULE src/granwave_plugin.cpp $<TARGET_OBJECTS:granwave_styles>)
+add_library(granwaveplugin MODULE src/granwave_plugin.cpp ${GRANWAVE_OBJECTS})
 target_link_libraries(granwaveplugin PRIVATE granwave_styles)
 set_target_properties(granwaveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Launcher: Debian's lmp plus granwave's styles and a `plugin` command.
-add_executable(lmp_granwave src/lmp_granwave.cpp src/plugin.cpp $<TARGET_OBJECTS:granwave_styles>)
+add_executable(lmp_granwave src/lmp_granwave.cpp src/plugin.cpp ${GRANWAVE_OBJECTS})
 target_link_libraries(lmp_granwave PRIVATE granwave_styles LAMMPS::lammps ${CMAKE_DL_LIBS})
 
 enable_testing()

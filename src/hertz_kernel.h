@@ -7,7 +7,7 @@
 #ifndef GRANWAVE_HERTZ_KERNEL_H
 #define GRANWAVE_HERTZ_KERNEL_H
 
-#include "double2.h"
+#include "simd.h"
 
 #include <cmath>
 
@@ -75,43 +75,42 @@ inline double hertz_contact(const double del[], double rsq, double radsum, doubl
   return d;
 }
 
-// Two 2D bonds at once, for the hot loop: lane k of every double2 belongs
-// to bond k, except del*, vij* and f*, which are the (x, y) vectors of one
-// bond. Each lane does exactly the operations of hertz_contact<DAMP, 2>, in
-// the same order, so the forces are bitwise the same; what is gained is
-// that the two square roots and the division, the slowest instructions of
-// a bond, serve both bonds (packed SSE2). A lane that does not touch gets
-// f = 0. Returns the touching lanes as bits (bond 0 -> 1, bond 1 -> 2); if
-// neither touches (0), f0 and f1 are left untouched.
-template <bool DAMP>
-inline int hertz_contact_2d_x2(double2 del0, double2 del1, double2 radsum, double2 g, double2 cn,
-                               double2 cs, double2 vij0, double2 vij1, double2 &f0, double2 &f1)
+// L 2D bonds at once (V = double2 or double4, lane k = bond k; dx, dy the
+// components of del, vx, vy of vij, fx, fy of the force on i). Each lane
+// does exactly the operations of hertz_contact<DAMP, 2>, in the same order,
+// so the forces are bitwise the same; what is gained is that the two square
+// roots and the division, the slowest instructions of a bond, serve L bonds
+// (packed). A lane that does not touch gets f = 0. Returns the touching
+// lanes as bits (lane k -> 1 << k); if none touches (0), fx and fy are left
+// untouched.
+template <bool DAMP, class V>
+inline int hertz_contact_2d_lanes(V dx, V dy, V radsum, V g, V cn, V cs, V vx, V vy, V &fx,
+                                  V &fy)
 {
-  const double2 sq0 = del0 * del0, sq1 = del1 * del1;
-  const double2 rsq = double2{sq0[0], sq1[0]} + double2{sq0[1], sq1[1]};
-  const double2 r = sqrt2(rsq);
-  const double2 zero = {0.0, 0.0};
+  constexpr int L = sizeof(V) / sizeof(double);
+  const V r = sqrt_lanes(dx * dx + dy * dy);
   // r < radsum exactly when the scalar kernel finds a positive overlap
   const auto touch = r < radsum;
-  const int bits = (touch[0] ? 1 : 0) | (touch[1] ? 2 : 0);
+  using Mask = decltype(touch);
+  int bits = 0;
+  for (int k = 0; k < L; ++k) bits |= touch[k] ? 1 << k : 0;
   if (!bits) return 0;
-  const double2 d = (double2) ((mask2) (radsum - r) & touch);
-  const double2 rinv = 1.0 / r;
-  const double2 u0 = del0 * rinv[0], u1 = del1 * rinv[1];
-  double2 fn = g * d * sqrt2(d);
+  // branch-free from here: which lanes touch is not predictable
+  const V d = (V) ((Mask) (radsum - r) & touch);
+  const V rinv = 1.0 / r;
+  const V ux = dx * rinv, uy = dy * rinv;
+  V fn = g * d * sqrt_lanes(d);
   if (DAMP) {
-    const double2 p0 = u0 * vij0, p1 = u1 * vij1;
-    const double2 vn = (zero + double2{p0[0], p1[0]}) + double2{p0[1], p1[1]};
+    const V vn = (V{} + ux * vx) + uy * vy;
     fn -= cn * vn;
-    f0 = fn[0] * u0 - cs[0] * (vij0 - vn[0] * u0);
-    f1 = fn[1] * u1 - cs[1] * (vij1 - vn[1] * u1);
+    fx = fn * ux - cs * (vx - vn * ux);
+    fy = fn * uy - cs * (vy - vn * uy);
   } else {
-    f0 = fn[0] * u0;
-    f1 = fn[1] * u1;
+    fx = fn * ux;
+    fy = fn * uy;
   }
-  // branch-free: which lanes touch is not predictable in a moving packing
-  f0 = keep2(f0, touch[0]);
-  f1 = keep2(f1, touch[1]);
+  fx = (V) ((Mask) fx & touch);
+  fy = (V) ((Mask) fy & touch);
   return bits;
 }
 

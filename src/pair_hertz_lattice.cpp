@@ -9,6 +9,7 @@
 #include "pair_hertz_lattice.h"
 
 #include "fix_lattice_bonds.h"
+#include "hertz_bonds.h"
 #include "hertz_kernel.h"
 
 #include "atom.h"
@@ -43,6 +44,11 @@ PairHertzLattice::PairHertzLattice(LAMMPS *lmp) :
   finitecutflag = 1;
   single_extra = 3;
   svector = new double[single_extra];
+#if defined(GRANWAVE_AVX2)
+  avx2 = granwave::cpu_has_avx2() ? 1 : 0;
+#else
+  avx2 = 0;
+#endif
 }
 
 /* ---------------------------------------------------------------------- */
@@ -103,54 +109,30 @@ template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void PairHertzLattice:
   const int nlocal = atom->nlocal;
 
   // one shared entry of constants (stride 0) when all bonds have the same
-  const Bond *bond = bonds.data();
-  const BondCoeffs *coeffs = bond_coeffs.data();
+  const granwave::BondIndex *bond = bonds.data();
+  const granwave::BondConstants *coeffs = bond_coeffs.data();
   const int nbonds = static_cast<int>(bonds.size());
   const int stride = bond_coeffs.size() > 1 ? 1 : 0;
 
+  // 2D without tallies: several bonds per iteration share the packed
+  // square roots and division, bitwise the forces of the scalar loop below,
+  // which does the rest
   int n = 0;
-  // 2D without tallies: two bonds per iteration share the packed square
-  // roots and division (hertz_contact_2d_x2), bitwise the scalar forces
   if constexpr (DIM == 2 && !EVFLAG) {
-    using granwave::double2;
-    // the atom arrays are contiguous rows of 3: (x, y) of atom i at 3 i
-    const double *xa = x[0], *va = v[0];
-    double *fa = f[0];
-    auto get = [](const double *row) {
-      double2 a;
-      memcpy(&a, row, sizeof(a));
-      return a;
-    };
-    auto put = [](double *row, double2 a) { memcpy(row, &a, sizeof(a)); };
-    for (; n + 1 < nbonds; n += 2) {
-      const int i0 = 3 * bond[n].i, j0 = 3 * bond[n].j;
-      const int i1 = 3 * bond[n + 1].i, j1 = 3 * bond[n + 1].j;
-      const BondCoeffs &b0 = coeffs[n * stride], &b1 = coeffs[(n + 1) * stride];
-      const double2 radsum = {radius[bond[n].i] + radius[bond[n].j],
-                              radius[bond[n + 1].i] + radius[bond[n + 1].j]};
-      double2 vij0 = {0.0, 0.0}, vij1 = {0.0, 0.0};
-      if (DAMP) {
-        vij0 = get(va + i0) - get(va + j0);
-        vij1 = get(va + i1) - get(va + j1);
-      }
-      double2 fij0, fij1;
-      if (!granwave::hertz_contact_2d_x2<DAMP>(
-              get(xa + i0) - get(xa + j0), get(xa + i1) - get(xa + j1), radsum,
-              double2{b0.g, b1.g}, double2{b0.cn, b1.cn}, double2{b0.cs, b1.cs}, vij0, vij1,
-              fij0, fij1))
-        continue;
-      // in bond order, so each atom sums its terms as the scalar loop does
-      put(fa + i0, get(fa + i0) + fij0);
-      if (NEWTON_PAIR || j0 < 3 * nlocal) put(fa + j0, get(fa + j0) - fij0);
-      put(fa + i1, get(fa + i1) + fij1);
-      if (NEWTON_PAIR || j1 < 3 * nlocal) put(fa + j1, get(fa + j1) - fij1);
-    }
+#if defined(GRANWAVE_AVX2)
+    if (avx2)
+      n = granwave::hertz_bonds_2d_avx2(DAMP, NEWTON_PAIR, bond, nbonds, coeffs, stride, x[0],
+                                        v[0], radius, f[0], nlocal);
+    else
+#endif
+      n = granwave::hertz_bonds_2d<DAMP, NEWTON_PAIR, granwave::double2>(
+          bond, nbonds, coeffs, stride, x[0], v[0], radius, f[0], nlocal);
   }
 
   for (; n < nbonds; ++n) {
     const int i = bond[n].i;
     const int j = bond[n].j;
-    const BondCoeffs &b = coeffs[n * stride];
+    const granwave::BondConstants &b = coeffs[n * stride];
     const double *xi = x[i], *xj = x[j];
     double del[3] = {0.0, 0.0, 0.0}, vij[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < DIM; ++k) del[k] = xi[k] - xj[k];
@@ -340,7 +322,7 @@ void PairHertzLattice::build_bond_list()
       bonds.push_back({i, j});
       // a monodisperse packing needs one set of constants, not one per
       // bond: per-bond entries start with the first bond that differs
-      const BondCoeffs c = {hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
+      const granwave::BondConstants c = {hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
                             gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff};
       if (uniform && !bond_coeffs.empty() &&
           (c.g != bond_coeffs[0].g || c.cn != bond_coeffs[0].cn || c.cs != bond_coeffs[0].cs)) {
@@ -571,8 +553,8 @@ double PairHertzLattice::single(int i, int j, int itype, int jtype, double rsq,
 
 double PairHertzLattice::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(bonds.capacity()) * sizeof(Bond) +
-         static_cast<double>(bond_coeffs.capacity()) * sizeof(BondCoeffs);
+  return Pair::memory_usage() + static_cast<double>(bonds.capacity()) * sizeof(granwave::BondIndex) +
+         static_cast<double>(bond_coeffs.capacity()) * sizeof(granwave::BondConstants);
 }
 
 /* ----------------------------------------------------------------------

@@ -14,6 +14,8 @@ PairStyle(hertz/lattice,PairHertzLattice);
 
 #include "pair.h"
 
+#include "hertz_bonds.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -64,20 +66,15 @@ class PairHertzLattice : public Pair {
   int check_every;     // steps between non-bonded contact checks, 0 = never
   double **Y, **gamma_n, **gamma_s;
   int damping;      // 1 if any gamma > 0: selects the dissipative kernel
+  int avx2;         // 1 if the CPU runs the four-bond AVX2 loop
   double maxrad;    // largest atom radius, sets the ghost cutoff
   class FixLatticeBonds *fix_bonds;
 
   // bonds this proc computes and the constants of their force law, one
   // entry per bond or a single one shared by all; valid for one neighbor
   // build (local indices change at reneighboring)
-  struct Bond {
-    int i, j;
-  };
-  struct BondCoeffs {
-    double g, cn, cs;    // Y sqrt(Reff), gamma_n m_eff, gamma_s m_eff
-  };
-  std::vector<Bond> bonds;
-  std::vector<BondCoeffs> bond_coeffs;
+  std::vector<granwave::BondIndex> bonds;
+  std::vector<granwave::BondConstants> bond_coeffs;
   bigint bonds_ncalls;    // neighbor->ncalls when bonds was built
 
   void allocate();

@@ -20,7 +20,7 @@ target_link_libraries(granwave_testlib PUBLIC granwave_styles LAMMPS::lammps GTe
                       ${CMAKE_DL_LIBS})
 
 function(granwave_lammps_test name)
-  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:granwave_styles>)
+  add_executable(${name} ${ARGN} ${GRANWAVE_OBJECTS})
   target_link_libraries(${name} PRIVATE granwave_testlib)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

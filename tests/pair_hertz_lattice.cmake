@@ -1,6 +1,10 @@
 # pair_style hertz/lattice: kernel, in-process physics and stock cross-checks,
 # MPI and restart checks with the launcher, bad input.
 granwave_kernel_test(test_hertz_kernel test_hertz_kernel.cpp)
+granwave_kernel_test(test_hertz_bonds test_hertz_bonds.cpp)
+if(TARGET granwave_avx2)
+  target_link_libraries(test_hertz_bonds PRIVATE granwave_avx2)
+endif()
 
 granwave_lammps_test(test_pair_hertz_lattice test_pair_hertz_lattice.cpp)
 target_compile_definitions(test_pair_hertz_lattice PRIVATE

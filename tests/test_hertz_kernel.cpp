@@ -144,67 +144,61 @@ TEST(HertzKernel, DampingScalesWithEffectiveMass)
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(f2[k] - fel[k], 2.0 * (f1[k] - fel[k]), 1e-14);
 }
 
-// The two-bond kernel of the 2D hot loop must give the scalar kernel's
+// The packed kernel of the 2D hot loop must give the scalar kernel's
 // forces bit for bit, lane by lane: bonds touching or not in every
 // combination, overlaps from 1e-12 to 1e-2 of the radius sum, the exact
-// contact distance, and a second lane whose result must not leak.
-TEST(HertzKernel, TwoBondsAreBitwiseTheScalarKernel)
+// contact distance, and a neighbouring lane whose result must not leak.
+TEST(HertzKernel, PackedLanesAreBitwiseTheScalarKernel)
 {
   std::mt19937_64 rng(2353);
   std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), unit(-1.0, 1.0),
       logd(-12.0, -2.0);
-  auto random_bond = [&](double radsum, int kind, double del[3], double v[3]) {
-    // kind 0: touching, 1: apart, 2: exactly at contact (no force)
-    const double r = kind == 0   ? radsum * (1.0 - std::pow(10.0, logd(rng)))
-                     : kind == 1 ? radsum * (1.0 + std::pow(10.0, logd(rng)))
-                                 : radsum;
-    const double phi = kind == 2 ? 0.0 : angle(rng);
-    del[0] = r * std::cos(phi);
-    del[1] = r * std::sin(phi);
-    del[2] = 0.0;
-    v[0] = unit(rng);
-    v[1] = unit(rng);
-    v[2] = 0.0;
-  };
   int touching = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    const int kind[2] = {trial % 3, (trial / 3) % 3};
     double del[2][3], v[2][3], radsum[2], g[2], cn[2], cs[2];
     for (int k = 0; k < 2; ++k) {
+      // kind 0: touching, 1: apart, 2: exactly at contact (no force)
+      const int kind = k == 0 ? trial % 3 : (trial / 3) % 3;
       radsum[k] = 1e-3 * (1.0 + 0.01 * unit(rng));
       g[k] = 1e8 * (1.0 + 0.1 * unit(rng));
       cn[k] = 1e-3 * (1.0 + unit(rng));
       cs[k] = 5e-4 * (1.0 + unit(rng));
-      random_bond(radsum[k], kind[k], del[k], v[k]);
+      const double r = kind == 0   ? radsum[k] * (1.0 - std::pow(10.0, logd(rng)))
+                       : kind == 1 ? radsum[k] * (1.0 + std::pow(10.0, logd(rng)))
+                                   : radsum[k];
+      const double phi = kind == 2 ? 0.0 : angle(rng);
+      del[k][0] = r * std::cos(phi);
+      del[k][1] = r * std::sin(phi);
+      v[k][0] = unit(rng);
+      v[k][1] = unit(rng);
+      del[k][2] = v[k][2] = 0.0;
     }
     for (const bool damp : {false, true}) {
       double fs[2][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, ds[2];
       for (int k = 0; k < 2; ++k) {
-        const double rsq = 0.0 + del[k][0] * del[k][0] + del[k][1] * del[k][1];
+        const double rsq = del[k][0] * del[k][0] + del[k][1] * del[k][1];
         ds[k] = damp ? hertz_contact<true, 2>(del[k], rsq, radsum[k], g[k], cn[k], cs[k], v[k],
                                               fs[k])
                      : hertz_contact<false, 2>(del[k], rsq, radsum[k], g[k], cn[k], cs[k], v[k],
                                                fs[k]);
       }
-      double2 f0 = {-7.0, -7.0}, f1 = {-7.0, -7.0};
-      const double2 del0 = {del[0][0], del[0][1]}, del1 = {del[1][0], del[1][1]};
-      const double2 v0 = {v[0][0], v[0][1]}, v1 = {v[1][0], v[1][1]};
-      const int bits = damp
-          ? hertz_contact_2d_x2<true>(del0, del1, double2{radsum[0], radsum[1]},
-                                      double2{g[0], g[1]}, double2{cn[0], cn[1]},
-                                      double2{cs[0], cs[1]}, v0, v1, f0, f1)
-          : hertz_contact_2d_x2<false>(del0, del1, double2{radsum[0], radsum[1]},
-                                       double2{g[0], g[1]}, double2{cn[0], cn[1]},
-                                       double2{cs[0], cs[1]}, v0, v1, f0, f1);
+      auto pack = [](const double a[2]) { return double2{a[0], a[1]}; };
+      const double2 dx = {del[0][0], del[1][0]}, dy = {del[0][1], del[1][1]};
+      const double2 vx = {v[0][0], v[1][0]}, vy = {v[0][1], v[1][1]};
+      double2 fx = {-7.0, -7.0}, fy = {-7.0, -7.0};
+      const int bits = damp ? hertz_contact_2d_lanes<true>(dx, dy, pack(radsum), pack(g),
+                                                           pack(cn), pack(cs), vx, vy, fx, fy)
+                            : hertz_contact_2d_lanes<false>(dx, dy, pack(radsum), pack(g),
+                                                            pack(cn), pack(cs), vx, vy, fx, fy);
       ASSERT_EQ(bits, (ds[0] > 0.0 ? 1 : 0) | (ds[1] > 0.0 ? 2 : 0)) << "trial " << trial;
       if (bits == 0) {
-        EXPECT_EQ(f0[0], -7.0);    // untouched
+        EXPECT_EQ(fx[0], -7.0);    // untouched
         continue;
       }
       touching += (bits & 1) + (bits >> 1);
-      for (int c = 0; c < 2; ++c) {
-        EXPECT_EQ(f0[c], fs[0][c]) << "trial " << trial << " damp " << damp;
-        EXPECT_EQ(f1[c], fs[1][c]) << "trial " << trial << " damp " << damp;
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_EQ(fx[k], fs[k][0]) << "trial " << trial << " damp " << damp;
+        EXPECT_EQ(fy[k], fs[k][1]) << "trial " << trial << " damp " << damp;
       }
     }
   }

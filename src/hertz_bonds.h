@@ -1,0 +1,99 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: the 2D bond loop of pair_style hertz/lattice, L bonds per
+   iteration (hertz_contact_2d_lanes). Header-only and free of LAMMPS, so
+   the same template serves the SSE2 build (double2) and the AVX2
+   translation unit (double4, src/hertz_bonds_avx2.cpp), and is
+   unit-tested against a scalar loop.
+------------------------------------------------------------------------- */
+
+#ifndef GRANWAVE_HERTZ_BONDS_H
+#define GRANWAVE_HERTZ_BONDS_H
+
+#include "hertz_kernel.h"
+
+#include <cstring>
+#include <utility>
+
+namespace granwave {
+
+// a bond between local atoms i and j and the constants of its force law
+struct BondIndex {
+  int i, j;
+};
+struct BondConstants {
+  double g, cn, cs;    // Y sqrt(Reff), gamma_n m_eff, gamma_s m_eff
+};
+
+// V with lane k = value(k)
+template <class V, class F, std::size_t... K> inline V lanes_of(F value, std::index_sequence<K...>)
+{
+  return V{value(static_cast<int>(K))...};
+}
+
+// Adds the forces of bonds [0, n) to f, n the largest multiple of L not
+// above nbonds, and returns n (the caller does the rest). x, v, f are the
+// atoms' rows of 3 (x, y of atom i at 3 i); coefficient k of bond n is
+// coeffs[n * stride] (stride 0: one entry for all bonds); with NEWTON_PAIR
+// false, ghosts (j >= nlocal) get no force. Bonds are summed into f in
+// list order, as a scalar loop would, so the forces are bitwise its forces.
+template <bool DAMP, bool NEWTON_PAIR, class V>
+inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
+                          int stride, const double *x, const double *v, const double *radius,
+                          double *f, int nlocal)
+{
+  constexpr int L = sizeof(V) / sizeof(double);
+  const auto lane = std::make_index_sequence<L>();
+  auto row = [](const double *p) {
+    double2 a;
+    memcpy(&a, p, sizeof(a));
+    return a;
+  };
+  int n = 0;
+  for (; n + L <= nbonds; n += L) {
+    const BondIndex *b = bond + n;
+    double2 del[L], vij[L];
+    for (int k = 0; k < L; ++k) {
+      del[k] = row(x + 3 * b[k].i) - row(x + 3 * b[k].j);
+      vij[k] = DAMP ? row(v + 3 * b[k].i) - row(v + 3 * b[k].j) : double2{};
+    }
+    auto c = [&](int k) { return coeffs[(n + k) * stride]; };
+    V fx, fy;
+    if (!hertz_contact_2d_lanes<DAMP>(
+            lanes_of<V>([&](int k) { return del[k][0]; }, lane),
+            lanes_of<V>([&](int k) { return del[k][1]; }, lane),
+            lanes_of<V>([&](int k) { return radius[b[k].i] + radius[b[k].j]; }, lane),
+            lanes_of<V>([&](int k) { return c(k).g; }, lane),
+            lanes_of<V>([&](int k) { return c(k).cn; }, lane),
+            lanes_of<V>([&](int k) { return c(k).cs; }, lane),
+            lanes_of<V>([&](int k) { return vij[k][0]; }, lane),
+            lanes_of<V>([&](int k) { return vij[k][1]; }, lane), fx, fy))
+      continue;
+    for (int k = 0; k < L; ++k) {
+      const double2 fk = {fx[k], fy[k]};
+      const double2 fi = row(f + 3 * b[k].i) + fk;
+      memcpy(f + 3 * b[k].i, &fi, sizeof(fi));
+      if (NEWTON_PAIR || b[k].j < nlocal) {
+        const double2 fj = row(f + 3 * b[k].j) - fk;
+        memcpy(f + 3 * b[k].j, &fj, sizeof(fj));
+      }
+    }
+  }
+  return n;
+}
+
+#if defined(GRANWAVE_AVX2)
+// hertz_bonds_2d with V = double4, compiled for AVX2 (src/hertz_bonds_avx2.cpp);
+// call only if cpu_has_avx2()
+int hertz_bonds_2d_avx2(bool damp, bool newton_pair, const BondIndex *bond, int nbonds,
+                        const BondConstants *coeffs, int stride, const double *x,
+                        const double *v, const double *radius, double *f, int nlocal);
+
+inline bool cpu_has_avx2()
+{
+  return __builtin_cpu_supports("avx2");
+}
+#endif
+
+}    // namespace granwave
+
+#endif
