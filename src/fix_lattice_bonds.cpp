@@ -14,14 +14,16 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 FixLatticeBonds::FixLatticeBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), built(0), npartner(nullptr), partner(nullptr), nmax_grown(0)
+    Fix(lmp, narg, arg), built(0), npartner(nullptr), partner(nullptr), nslot(0), nmax_grown(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix LATTICE_BONDS command");
 
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  // values per atom in pack_exchange: Comm sizes its buffers from this
+  // values per atom in pack_exchange, for the size of Comm's buffers: the
+  // bound, not 1 + nslot, since Comm::init() reads it before the set-up
+  // builds the topology; it only sizes buffers
   maxexchange = 1 + MAXPARTNER;
 
   grow_arrays(atom->nmax);
@@ -47,13 +49,15 @@ int FixLatticeBonds::setmask()
 }
 
 /* ----------------------------------------------------------------------
-   global state: whether the topology has been built (and frozen)
+   global state: whether the topology has been built (and frozen) and the
+   partner slots per atom. Modify::add_fix() calls restart() before
+   unpack_restart(), so the slots exist when the partner IDs arrive.
 ------------------------------------------------------------------------- */
 
 void FixLatticeBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double list[1] = {static_cast<double>(built)};
+    const double list[2] = {static_cast<double>(built), static_cast<double>(nslot)};
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(list), 1, fp);
@@ -62,7 +66,12 @@ void FixLatticeBonds::write_restart(FILE *fp)
 
 void FixLatticeBonds::restart(char *buf)
 {
-  built = static_cast<int>(reinterpret_cast<double *>(buf)[0]);
+  const double *list = reinterpret_cast<double *>(buf);
+  built = static_cast<int>(list[0]);
+  const int n = static_cast<int>(list[1]);
+  if ((built != 0 && built != 1) || n < 0 || n > MAXPARTNER || (!built && n > 0))
+    error->all(FLERR, "Fix LATTICE_BONDS: invalid global record in the restart file");
+  set_slots(n);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -74,14 +83,34 @@ bool FixLatticeBonds::has_partner(int i, tagint jtag) const
   return false;
 }
 
+/* ----------------------------------------------------------------------
+   n partner slots per atom, keeping the partners of the owned atoms (each
+   has at most n). Collective: every proc must hold the same number.
+------------------------------------------------------------------------- */
+
+void FixLatticeBonds::set_slots(int n)
+{
+  if (n == nslot) return;
+  tagint **old = partner;
+  partner = nullptr;
+  if (n > 0) memory->create(partner, nmax_grown, n, "lattice/bonds:partner");
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < npartner[i]; k++) partner[i][k] = old[i][k];
+  // unused entries may be stale: none may claim more than n partners
+  for (int i = nlocal; i < nmax_grown; i++) npartner[i] = 0;
+  memory->destroy(old);
+  nslot = n;
+}
+
 /* ---------------------------------------------------------------------- */
 
-// new slots start without bonds: atoms may migrate or be written to a
+// new entries start without bonds: atoms may migrate or be written to a
 // restart file before the topology is built
 void FixLatticeBonds::grow_arrays(int nmax)
 {
   memory->grow(npartner, nmax, "lattice/bonds:npartner");
-  memory->grow(partner, nmax, MAXPARTNER, "lattice/bonds:partner");
+  if (nslot > 0) memory->grow(partner, nmax, nslot, "lattice/bonds:partner");
   for (int i = nmax_grown; i < nmax; i++) npartner[i] = 0;
   nmax_grown = nmax;
 }
@@ -134,6 +163,9 @@ void FixLatticeBonds::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  if (static_cast<int>(extra[nlocal][m + 1]) > nslot)
+    error->one(FLERR, "Fix LATTICE_BONDS: an atom in the restart file has more partners "
+                      "than the file's global record allows");
   unpack_exchange(nlocal, &extra[nlocal][m + 1]);
 }
 
@@ -144,12 +176,12 @@ int FixLatticeBonds::size_restart(int nlocal)
 
 int FixLatticeBonds::maxsize_restart()
 {
-  return MAXPARTNER + 2;
+  return nslot + 2;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixLatticeBonds::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * (sizeof(int) + MAXPARTNER * sizeof(tagint));
+  return static_cast<double>(atom->nmax) * (sizeof(int) + nslot * sizeof(tagint));
 }

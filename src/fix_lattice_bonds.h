@@ -20,7 +20,7 @@ namespace LAMMPS_NS {
 
 class FixLatticeBonds : public Fix {
  public:
-  // triangular lattice: 6, fcc/hcp: 12
+  // most partners the pair style accepts (triangular lattice: 6, fcc/hcp: 12)
   static constexpr int MAXPARTNER = 12;
 
   FixLatticeBonds(class LAMMPS *, int, char **);
@@ -42,13 +42,18 @@ class FixLatticeBonds : public Fix {
   double memory_usage() override;
 
   bool has_partner(int i, tagint jtag) const;
+  // partner slots per atom, the same on all procs: 0 before the topology
+  // is built, then the most partners of any atom
+  int slots() const { return nslot; }
+  void set_slots(int);
 
   int built;            // 1 once the topology is frozen
   int *npartner;        // number of bonded partners of each owned atom
-  tagint **partner;     // their atom IDs
+  tagint **partner;     // their atom IDs, nslot per atom (nullptr if 0)
 
  private:
-  int nmax_grown;    // slots allocated so far
+  int nslot;
+  int nmax_grown;    // atoms allocated so far
 };
 
 }    // namespace LAMMPS_NS

@@ -199,13 +199,15 @@ template <class Visit> void PairHertzLattice::for_each_close_pair(double cut, Vi
 
 /* ----------------------------------------------------------------------
    every pair with r < (1 + tolerance) (Ri + Rj) becomes a bond; each atom
-   stores the IDs of all its partners
+   stores the IDs of all its partners. They are collected in MAXPARTNER
+   slots per atom, which then shrink to the most partners of any atom.
 ------------------------------------------------------------------------- */
 
 void PairHertzLattice::build_topology()
 {
   const tagint *tag = atom->tag;
   const double *radius = atom->radius;
+  fix_bonds->set_slots(FixLatticeBonds::MAXPARTNER);
   int *npartner = fix_bonds->npartner;
   tagint **partner = fix_bonds->partner;
   const double factor = 1.0 + tolerance;
@@ -231,9 +233,16 @@ void PairHertzLattice::build_topology()
                FixLatticeBonds::MAXPARTNER, tolerance);
 
   bigint nends = 0;
-  for (int i = 0; i < atom->nlocal; ++i) nends += npartner[i];
+  int most = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    nends += npartner[i];
+    most = std::max(most, npartner[i]);
+  }
   bigint nends_all;
   MPI_Allreduce(&nends, &nends_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  int most_all;
+  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
+  fix_bonds->set_slots(most_all);
   if (comm->me == 0)
     utils::logmesg(lmp, "Pair hertz/lattice: froze {} bonds (tolerance {})\n", nends_all / 2,
                    tolerance);
