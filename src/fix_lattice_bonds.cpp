@@ -67,11 +67,13 @@ void FixLatticeBonds::write_restart(FILE *fp)
 void FixLatticeBonds::restart(char *buf)
 {
   const double *list = reinterpret_cast<double *>(buf);
+  const double slots = list[1];
+  if (!(list[0] == 0.0 || list[0] == 1.0) || !(slots >= 0.0 && slots <= MAXPARTNER) ||
+      (list[0] == 0.0 && slots != 0.0))
+    error->all(FLERR, "Fix LATTICE_BONDS: invalid global record in the restart file "
+                      "(written by an earlier granwave version?)");
   built = static_cast<int>(list[0]);
-  const int n = static_cast<int>(list[1]);
-  if ((built != 0 && built != 1) || n < 0 || n > MAXPARTNER || (!built && n > 0))
-    error->all(FLERR, "Fix LATTICE_BONDS: invalid global record in the restart file");
-  set_slots(n);
+  set_slots(static_cast<int>(slots));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -165,7 +167,7 @@ void FixLatticeBonds::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   if (static_cast<int>(extra[nlocal][m + 1]) > nslot)
     error->one(FLERR, "Fix LATTICE_BONDS: an atom in the restart file has more partners "
-                      "than the file's global record allows");
+                      "than its global record allows (written by an earlier granwave version?)");
   unpack_exchange(nlocal, &extra[nlocal][m + 1]);
 }
 
