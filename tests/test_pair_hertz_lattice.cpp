@@ -1,14 +1,19 @@
 // pair_style hertz/lattice inside LAMMPS: analytic Hertz collision, stock
-// pair granular agreement, newton on/off, energy/virial tallies, single().
+// pair granular agreement, newton on/off, energy/virial tallies, single(),
+// partner storage and its restart.
 // Runs serial and under mpirun -np 2 (every check holds on any rank count).
 
 #include "lammps_fixture.h"
 
+#include "fix_lattice_bonds.h"
 #include "hertz_kernel.h"
+#include "pair_hertz_lattice.h"
 
+#include "atom.h"
 #include "compute.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -46,6 +51,27 @@ const std::string spheres_box = "units si\n"
                                 "region box block -0.004 0.004 -0.004 0.004 -0.004 0.004\n"
                                 "create_box 1 box\n";
 
+// a perturbed, periodic fcc packing (12 bonds per sphere) with random velocities
+const std::string fcc = "units si\n"
+                        "boundary p p p\n"
+                        "atom_style sphere\n"
+                        "atom_modify map array sort 0 0\n"
+                        "comm_modify vel yes\n"
+                        "lattice fcc 1.4128e-3\n"    // nearest neighbours 0.999 mm
+                        "region box block 0 3 0 3 0 3\n"
+                        "create_box 1 box\n"
+                        "create_atoms 1 box\n"
+                        "variable d atom 1e-3*(1+0.002*sin(78.233*id))\n"
+                        "variable vx atom 0.01*sin(12.9898*id)\n"
+                        "variable vy atom 0.01*sin(4.1414*id)\n"
+                        "variable vz atom 0.01*sin(7.7777*id)\n"
+                        "set group all diameter v_d\n"
+                        "set group all density 2500\n"
+                        "displace_atoms all random 5e-7 5e-7 5e-7 2674 units box\n"
+                        "velocity all set v_vx v_vy v_vz units box\n"
+                        "timestep 5e-7\n"
+                        "neighbor 0.0002 bin\n";
+
 // max |a - b| over max |b|
 double rel_to_max(const std::vector<double> &a, const std::vector<double> &b)
 {
@@ -61,6 +87,56 @@ struct State {
   std::vector<double> x, v, f;
   double pe, pxx, pyy, pxy;
 };
+
+LAMMPS_NS::FixLatticeBonds *bonds_fix(LAMMPS_NS::LAMMPS *lmp)
+{
+  const int ifix = lmp->modify->find_fix(LAMMPS_NS::PairHertzLattice::FIX_ID);
+  return ifix < 0 ? nullptr : dynamic_cast<LAMMPS_NS::FixLatticeBonds *>(lmp->modify->fix[ifix]);
+}
+
+// every atom's partner count and partner IDs in storage order, by atom ID,
+// from all ranks
+constexpr int table_cols = 1 + LAMMPS_NS::FixLatticeBonds::MAXPARTNER;
+std::vector<LAMMPS_NS::tagint> partner_table(LAMMPS_NS::LAMMPS *lmp)
+{
+  const LAMMPS_NS::FixLatticeBonds *fix = bonds_fix(lmp);
+  const auto natoms = static_cast<size_t>(lmp->atom->natoms);
+  std::vector<LAMMPS_NS::tagint> local(natoms * table_cols, 0), global(local.size(), 0);
+  for (int i = 0; i < lmp->atom->nlocal; ++i) {
+    LAMMPS_NS::tagint *row = &local[static_cast<size_t>(lmp->atom->tag[i] - 1) * table_cols];
+    row[0] = fix->npartner[i];
+    for (int n = 0; n < fix->npartner[i]; ++n) row[1 + n] = fix->partner[i][n];
+  }
+  MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_LMP_TAGINT,
+                MPI_SUM, MPI_COMM_WORLD);
+  return global;
+}
+
+// the same with each atom's partners sorted: the bonds, whatever their order
+std::vector<LAMMPS_NS::tagint> sorted_rows(std::vector<LAMMPS_NS::tagint> table)
+{
+  for (size_t row = 0; row < table.size(); row += table_cols)
+    std::sort(table.begin() + row + 1, table.begin() + row + 1 + table[row]);
+  return table;
+}
+
+int most_partners(const std::vector<LAMMPS_NS::tagint> &table)
+{
+  LAMMPS_NS::tagint most = 0;
+  for (size_t row = 0; row < table.size(); row += table_cols) most = std::max(most, table[row]);
+  return static_cast<int>(most);
+}
+
+// the fix stores one count and `slots` partner IDs per atom
+void expect_partner_slots(LAMMPS_NS::LAMMPS *lmp, int slots)
+{
+  const LAMMPS_NS::FixLatticeBonds *fix = bonds_fix(lmp);
+  ASSERT_NE(fix, nullptr);
+  EXPECT_EQ(fix->slots(), slots);
+  EXPECT_EQ(const_cast<LAMMPS_NS::FixLatticeBonds *>(fix)->memory_usage(),
+            static_cast<double>(lmp->atom->nmax) *
+                (sizeof(int) + slots * sizeof(LAMMPS_NS::tagint)));
+}
 
 State run_scene(const std::string &setup, const std::string &steps)
 {
@@ -100,29 +176,10 @@ TEST(PairHertzLattice, TrajectoryEqualsStockGranular)
   EXPECT_LT(dv, 1e-9);
 }
 
-// 3D: a perturbed, periodic fcc packing (12 bonds per sphere) with random
-// velocities, where the tangential force is the full tangential part of vij.
+// 3D: the fcc packing, where the tangential force is the full tangential
+// part of vij.
 TEST(PairHertzLattice, Fcc3DEqualsStockGranular)
 {
-  const std::string fcc = "units si\n"
-                          "boundary p p p\n"
-                          "atom_style sphere\n"
-                          "atom_modify map array sort 0 0\n"
-                          "comm_modify vel yes\n"
-                          "lattice fcc 1.4128e-3\n"    // nearest neighbours 0.999 mm
-                          "region box block 0 3 0 3 0 3\n"
-                          "create_box 1 box\n"
-                          "create_atoms 1 box\n"
-                          "variable d atom 1e-3*(1+0.002*sin(78.233*id))\n"
-                          "variable vx atom 0.01*sin(12.9898*id)\n"
-                          "variable vy atom 0.01*sin(4.1414*id)\n"
-                          "variable vz atom 0.01*sin(7.7777*id)\n"
-                          "set group all diameter v_d\n"
-                          "set group all density 2500\n"
-                          "displace_atoms all random 5e-7 5e-7 5e-7 2674 units box\n"
-                          "velocity all set v_vx v_vy v_vz units box\n"
-                          "timestep 5e-7\n"
-                          "neighbor 0.0002 bin\n";
   const State a0 = run_scene(fcc + ours, "run 0");
   const State b0 = run_scene(fcc + stock, "run 0");
   const State a = run_scene(fcc + ours, "run 300");
@@ -311,4 +368,56 @@ TEST(PairHertzLattice, HeadOnCollisionIsHertzian)
   EXPECT_NEAR(dmax_sim / dmax, 1.0, 1e-6);
   EXPECT_NEAR(tc_sim / tc, 1.0, 1e-6);
   EXPECT_NEAR(restitution, 1.0, 1e-6);
+}
+
+// The partner storage is as wide as the most partners of any atom: 6 in the
+// triangular lattice, 12 in fcc.
+TEST(PairHertzLattice, PartnerSlotsAreTheMostPartners)
+{
+  for (const auto &[setup, slots] :
+       {std::pair<std::string, int>{scene(ours), 6}, {fcc + ours, 12}}) {
+    LAMMPS_NS::LAMMPS *lmp = make_lammps();
+    commands(lmp, setup + "run 0\n");
+    expect_partner_slots(lmp, slots);
+    EXPECT_EQ(most_partners(partner_table(lmp)), slots);
+    delete lmp;
+  }
+}
+
+// Restart files keep the slots and the bonds: one written before the
+// topology is built has no partner storage and the same bonds are built
+// after reading it (their order follows the atoms' order in memory at the
+// build); one written later restores the frozen bonds in their order,
+// although the falling sphere is then within the bonding tolerance of a
+// surface sphere and a new build would bond them.
+TEST(PairHertzLattice, RestartKeepsPartnerSlotsAndBonds)
+{
+  const std::string tag = std::to_string(comm_size()) + ".restart";
+  const std::string before = "hertz_slots_before_" + tag, after = "hertz_slots_after_" + tag;
+
+  LAMMPS_NS::LAMMPS *lmp = make_lammps();
+  commands(lmp, scene(ours, "on", "keep") + "write_restart " + before + "\n");
+  expect_partner_slots(lmp, 0);
+  commands(lmp, "run 0\n");
+  const std::vector<LAMMPS_NS::tagint> frozen = partner_table(lmp);
+  commands(lmp, "fix 1 all nve\nrun 130\nwrite_restart " + after + "\n");
+  EXPECT_EQ(partner_table(lmp), frozen);
+  delete lmp;
+  EXPECT_EQ(most_partners(frozen), 6);
+
+  for (const std::string &file : {before, after}) {
+    lmp = make_lammps();
+    commands(lmp, "read_restart " + file + "\ncomm_modify vel yes\nrun 0\n");
+    expect_partner_slots(lmp, 6);
+    if (file == before)
+      EXPECT_EQ(sorted_rows(partner_table(lmp)), sorted_rows(frozen));
+    else
+      EXPECT_EQ(partner_table(lmp), frozen);
+    delete lmp;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (comm_rank() == 0) {
+    std::remove(before.c_str());
+    std::remove(after.c_str());
+  }
 }
