@@ -199,50 +199,56 @@ template <class Visit> void PairHertzLattice::for_each_close_pair(double cut, Vi
 
 /* ----------------------------------------------------------------------
    every pair with r < (1 + tolerance) (Ri + Rj) becomes a bond; each atom
-   stores the IDs of all its partners. They are collected in MAXPARTNER
-   slots per atom, which then shrink to the most partners of any atom.
+   stores the IDs of all its partners, in as many slots per atom as the
+   most partners of any atom. A first pass counts them, a second stores them.
 ------------------------------------------------------------------------- */
 
 void PairHertzLattice::build_topology()
 {
   const tagint *tag = atom->tag;
   const double *radius = atom->radius;
-  fix_bonds->set_slots(FixLatticeBonds::MAXPARTNER);
+  const int nlocal = atom->nlocal;
   int *npartner = fix_bonds->npartner;
-  tagint **partner = fix_bonds->partner;
   const double factor = 1.0 + tolerance;
-
-  for (int i = 0; i < atom->nlocal; ++i) npartner[i] = 0;
-  int overflow = 0;
-  for_each_close_pair(2.0 * factor * maxrad, [&](int i, int j, double rsq) {
+  const double cut = 2.0 * factor * maxrad;
+  // periodic images of i itself are no bond
+  auto within_reach = [&](int i, int j, double rsq) {
     const double reach = factor * (radius[i] + radius[j]);
-    // periodic images of i itself, or a second image of a partner, are no new bond
-    if (rsq >= reach * reach || tag[j] == tag[i] || fix_bonds->has_partner(i, tag[j])) return;
-    if (npartner[i] == FixLatticeBonds::MAXPARTNER)
-      overflow = 1;
-    else
-      partner[i][npartner[i]++] = tag[j];
-  });
+    return rsq < reach * reach && tag[j] != tag[i];
+  };
 
-  int overflow_any;
-  MPI_Allreduce(&overflow, &overflow_any, 1, MPI_INT, MPI_MAX, world);
-  if (overflow_any)
+  // count each partner once, at its image closest to i
+  for (int i = 0; i < nlocal; ++i) npartner[i] = 0;
+  for_each_close_pair(cut, [&](int i, int j, double rsq) {
+    if (within_reach(i, j, rsq) && domain->closest_image(i, atom->map(tag[j])) == j)
+      ++npartner[i];
+  });
+  int most = 0;
+  bigint nends = 0;
+  for (int i = 0; i < nlocal; ++i) {
+    most = std::max(most, npartner[i]);
+    nends += npartner[i];
+    npartner[i] = 0;
+  }
+  int most_all;
+  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
+  if (most_all > FixLatticeBonds::MAXPARTNER)
     error->all(FLERR,
                "Pair hertz/lattice: an atom has more than {} partners within tolerance {}; "
                "reduce the tolerance",
                FixLatticeBonds::MAXPARTNER, tolerance);
+  fix_bonds->set_slots(most_all);
 
-  bigint nends = 0;
-  int most = 0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    nends += npartner[i];
-    most = std::max(most, npartner[i]);
-  }
+  // store them in the order in which their first image is visited; a
+  // second image of a partner is no new bond
+  tagint **partner = fix_bonds->partner;
+  for_each_close_pair(cut, [&](int i, int j, double rsq) {
+    if (within_reach(i, j, rsq) && !fix_bonds->has_partner(i, tag[j]))
+      partner[i][npartner[i]++] = tag[j];
+  });
+
   bigint nends_all;
   MPI_Allreduce(&nends, &nends_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  int most_all;
-  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
-  fix_bonds->set_slots(most_all);
   if (comm->me == 0)
     utils::logmesg(lmp, "Pair hertz/lattice: froze {} bonds (tolerance {})\n", nends_all / 2,
                    tolerance);
