@@ -9,6 +9,8 @@
 #include "error.h"
 #include "memory.h"
 
+#include <algorithm>
+
 using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
@@ -49,15 +51,16 @@ int FixLatticeBonds::setmask()
 }
 
 /* ----------------------------------------------------------------------
-   global state: whether the topology has been built (and frozen) and the
-   partner slots per atom. Modify::add_fix() calls restart() before
-   unpack_restart(), so the slots exist when the partner IDs arrive.
+   global state in one value: 0 before the topology is built, else 1 +
+   the partner slots per atom. Files of earlier versions hold 1 once built,
+   with the fixed 12 slots: read as such. Modify::add_fix() calls restart()
+   before unpack_restart(), so the slots exist when the partner IDs arrive.
 ------------------------------------------------------------------------- */
 
 void FixLatticeBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double list[2] = {static_cast<double>(built), static_cast<double>(nslot)};
+    const double list[1] = {built ? 1.0 + nslot : 0.0};
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(list), 1, fp);
@@ -66,14 +69,12 @@ void FixLatticeBonds::write_restart(FILE *fp)
 
 void FixLatticeBonds::restart(char *buf)
 {
-  const double *list = reinterpret_cast<double *>(buf);
-  const double slots = list[1];
-  if (!(list[0] == 0.0 || list[0] == 1.0) || !(slots >= 0.0 && slots <= MAXPARTNER) ||
-      (list[0] == 0.0 && slots != 0.0))
-    error->all(FLERR, "Fix LATTICE_BONDS: invalid global record in the restart file "
-                      "(written by an earlier granwave version?)");
-  built = static_cast<int>(list[0]);
-  set_slots(static_cast<int>(slots));
+  const double state = reinterpret_cast<double *>(buf)[0];
+  if (!(state >= 0.0 && state <= 1.0 + MAXPARTNER) || state != static_cast<int>(state))
+    error->all(FLERR, "Fix LATTICE_BONDS: invalid topology record {} in the restart file", state);
+  built = state > 0.0 ? 1 : 0;
+  const int slots = static_cast<int>(state) - 1;
+  set_slots(state == 1.0 ? MAXPARTNER : std::max(slots, 0));
 }
 
 /* ---------------------------------------------------------------------- */
