@@ -27,15 +27,19 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), c0(granwave::GEAR5_C0_3_20), accel(nullptr), high(nullptr)
+    Fix(lmp, narg, arg), dimension(domain->dimension),
+    nrow(HIGH + granwave::GEAR5_NHIGH * domain->dimension), c0(granwave::GEAR5_C0_3_20),
+    state(nullptr)
 {
   time_integrate = 1;
   restart_peratom = 1;
   create_attribute = 1;
   peratom_flag = 1;
-  size_peratom_cols = 3;
+  // LAMMPS reads a per-atom array with a stride of size_peratom_cols
+  // (atom-style variables, dump thresholds): the output is the whole row
+  size_peratom_cols = nrow;
   peratom_freq = 1;
-  maxexchange = NVALUES;
+  maxexchange = nrow;
 
   constrained_bits[0] = constrained_bits[1] = constrained_bits[2] = 0;
 
@@ -52,7 +56,7 @@ FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
           dims != "yz" && dims != "xyz")
         error->all(FLERR, "Illegal fix gear5 constrain dimensions {}: use x, y, z, xy, xz, yz or xyz",
                    dims);
-      if (domain->dimension == 2 && dims.find('z') != std::string::npos)
+      if (dimension == 2 && dims.find('z') != std::string::npos)
         error->all(FLERR, "Fix gear5 cannot constrain z for a 2d simulation: z is not integrated");
       for (int d = 0; d < 3; d++)
         if (dims.find("xyz"[d]) != std::string::npos) constrained_bits[d] |= group->bitmask[jgroup];
@@ -82,8 +86,7 @@ FixGear5::~FixGear5()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(accel);
-  memory->destroy(high);
+  memory->destroy(state);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -141,11 +144,11 @@ void FixGear5::setup(int /*vflag*/)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (high[i][FLAG] == 0.0) initialise(i);
-    for (int d = 0; d < domain->dimension; d++)
+    if (state[i][FLAG] == 0.0) initialise(i);
+    for (int d = 0; d < dimension; d++)
       if ((mask[i] & constrained_bits[d]) && !(mask[i] & prescribed_bits[d])) {
-        v[i][d] = accel[i][d] = 0.0;
-        for (int k = 0; k < granwave::GEAR5_NHIGH; k++) high[i][3 * k + d] = 0.0;
+        v[i][d] = 0.0;
+        for (int order = 2; order <= 5; order++) state[i][column(d, order)] = 0.0;
       }
   }
 }
@@ -157,19 +160,20 @@ void FixGear5::initialise(int i)
   const double fm = force->ftm2v * inverse_mass(i);
   const int *mask = atom->mask;
   double **f = atom->f;
+  double *row = state[i];
   for (int d = 0; d < 3; d++) {
-    const bool moves = d < domain->dimension && !(mask[i] & held_bits[d]);
-    accel[i][d] = moves ? fm * f[i][d] : 0.0;
-    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) high[i][3 * k + d] = 0.0;
+    const bool moves = d < dimension && !(mask[i] & held_bits[d]);
+    row[d] = moves ? fm * f[i][d] : 0.0;
   }
-  high[i][FLAG] = 1.0;
+  row[FLAG] = 1.0;
+  for (int m = HIGH; m < nrow; m++) row[m] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::initial_integrate(int /*vflag*/)
 {
-  if (domain->dimension == 2)
+  if (dimension == 2)
     predict<2>();
   else
     predict<3>();
@@ -179,7 +183,7 @@ void FixGear5::initial_integrate(int /*vflag*/)
 
 void FixGear5::final_integrate()
 {
-  if (domain->dimension == 2)
+  if (dimension == 2)
     correct<2>();
   else
     correct<3>();
@@ -191,6 +195,7 @@ void FixGear5::final_integrate()
    vector of two doubles (SSE2, part of x86-64). Each atom's state is
    copied to local variables and back: the per-atom arrays might alias as
    far as the compiler knows, which would force a reload after every store.
+   In a row, x''', x'''', x^(5) follow each other with DIM components each.
 ------------------------------------------------------------------------- */
 
 namespace {
@@ -225,14 +230,14 @@ template <int DIM> struct State {
     load(x, xi);
     load(v, vi);
     load(a, ai);
-    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) load(h[k], hi + 3 * k);
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) load(h[k], hi + DIM * k);
   }
   void store(double *xi, double *vi, double *ai, double *hi) const
   {
     store(xi, x);
     store(vi, v);
     store(ai, a);
-    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) store(hi + 3 * k, h[k]);
+    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) store(hi + DIM * k, h[k]);
   }
   // 1 for the components that are integrated, 0 for the held ones
   // (built in registers: a vector load of values just stored one by one
@@ -263,13 +268,14 @@ template <int DIM> void FixGear5::predict()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & gbit)) continue;
     // atoms created during the run (create_attribute)
-    if (high[i][FLAG] == 0.0) initialise(i);
-    S s(x[i], v[i], accel[i], high[i]);
+    double *row = state[i];
+    if (row[FLAG] == 0.0) initialise(i);
+    S s(x[i], v[i], row, row + HIGH);
     typename S::T on[S::N];
     S::free_components(mask[i], held, on);
     for (int l = 0; l < S::N; l++)
       granwave::gear5_predict<S::N>(c, s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
-    s.store(x[i], v[i], accel[i], high[i]);
+    s.store(x[i], v[i], row, row + HIGH);
   }
 }
 
@@ -292,13 +298,14 @@ template <int DIM> void FixGear5::correct()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & gbit)) continue;
     const double fm = ftm2v * inverse_mass(i);
-    S s(x[i], v[i], accel[i], high[i]);
+    double *row = state[i];
+    S s(x[i], v[i], row, row + HIGH);
     typename S::T on[S::N], fi[S::N];
     S::free_components(mask[i], held, on);
     S::load(fi, f[i]);
     for (int l = 0; l < S::N; l++)
       granwave::gear5_correct<S::N>(c, fm * fi[l], s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
-    s.store(x[i], v[i], accel[i], high[i]);
+    s.store(x[i], v[i], row, row + HIGH);
   }
 }
 
@@ -306,85 +313,82 @@ template <int DIM> void FixGear5::correct()
 
 void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
 {
-  if (high[i][FLAG] == 0.0) initialise(i);
-  accel[i][dim] = a;
-  high[i][dim] = b;
-  high[i][3 + dim] = c;
-  high[i][6 + dim] = d;
+  if (state[i][FLAG] == 0.0) initialise(i);
+  state[i][column(dim, 2)] = a;
+  state[i][column(dim, 3)] = b;
+  state[i][column(dim, 4)] = c;
+  state[i][column(dim, 5)] = d;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::reset_history()
 {
-  for (int i = 0; i < atom->nlocal; i++) high[i][FLAG] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) state[i][FLAG] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixGear5::derivative(int i, int dim, int order) const
 {
-  return order == 2 ? accel[i][dim] : high[i][3 * (order - 3) + dim];
+  return state[i][column(dim, order)];
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixGear5::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * NVALUES * sizeof(double);
+  return static_cast<double>(atom->nmax) * nrow * sizeof(double);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::grow_arrays(int nmax)
 {
-  memory->grow(accel, nmax, 3, "gear5:accel");
-  memory->grow(high, nmax, NHIGH, "gear5:high");
-  array_atom = accel;
+  memory->grow(state, nmax, nrow, "gear5:state");
+  array_atom = state;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::copy_arrays(int i, int j, int /*delflag*/)
 {
-  memcpy(accel[j], accel[i], 3 * sizeof(double));
-  memcpy(high[j], high[i], NHIGH * sizeof(double));
+  memcpy(state[j], state[i], nrow * sizeof(double));
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::set_arrays(int i)
 {
-  memset(accel[i], 0, 3 * sizeof(double));
-  memset(high[i], 0, NHIGH * sizeof(double));
+  memset(state[i], 0, nrow * sizeof(double));
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::pack_exchange(int i, double *buf)
 {
-  memcpy(buf, accel[i], 3 * sizeof(double));
-  memcpy(buf + 3, high[i], NHIGH * sizeof(double));
-  return NVALUES;
+  memcpy(buf, state[i], nrow * sizeof(double));
+  return nrow;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::unpack_exchange(int nlocal, double *buf)
 {
-  memcpy(accel[nlocal], buf, 3 * sizeof(double));
-  memcpy(high[nlocal], buf + 3, NHIGH * sizeof(double));
-  return NVALUES;
+  memcpy(state[nlocal], buf, nrow * sizeof(double));
+  return nrow;
 }
 
 /* ----------------------------------------------------------------------
-   restart entry: its own length first, as every fix's entry in atom->extra
+   restart entry: its own length first, as every fix's entry in atom->extra,
+   then the layout version and the row
 ------------------------------------------------------------------------- */
 
 int FixGear5::pack_restart(int i, double *buf)
 {
-  buf[0] = NVALUES + 1;
-  return 1 + pack_exchange(i, buf + 1);
+  buf[0] = nrow + 2;
+  buf[1] = RESTART_LAYOUT;
+  return 2 + pack_exchange(i, buf + 2);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -394,19 +398,27 @@ void FixGear5::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+  double *record = &extra[nlocal][m];
+  const int length = static_cast<int>(record[0]);
+  if (length != nrow + 2 || record[1] != RESTART_LAYOUT)
+    error->one(FLERR,
+               "Fix gear5 restart record of {} values is not the {}d layout of this version "
+               "({} values, layout {}): the restart file was written by another version of "
+               "fix gear5",
+               length, dimension, nrow + 2, RESTART_LAYOUT);
+  unpack_exchange(nlocal, &record[2]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::size_restart(int /*nlocal*/)
 {
-  return NVALUES + 1;
+  return nrow + 2;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::maxsize_restart()
 {
-  return NVALUES + 1;
+  return nrow + 2;
 }

@@ -34,22 +34,34 @@ class FixGear5 : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
-  // For fixes that prescribe motion (fix wall/drive), local atom i, dim 0..2.
-  // Overwrites the stored unscaled derivatives of one component:
-  // a = x'', b = x''', c = x'''', d = x^(5). Call from setup() or later (an
-  // atom not yet initialised is first initialised from its current force).
+  // For fixes that prescribe motion (fix wall/drive), local atom i, dim 0 ..
+  // dimension - 1. Overwrites the stored unscaled derivatives of one
+  // component: a = x'', b = x''', c = x'''', d = x^(5). Call from setup() or
+  // later (an atom not yet initialised is first initialised from its current
+  // force).
   void prescribe(int i, int dim, double a, double b, double c, double d);
   // Forget the derivative history of every atom (after a discontinuity of
   // the state, e.g. a step of fix wall/drive): each starts again from a =
   // f/m and zero higher derivatives at its next set-up or step.
   void reset_history();
-  // Stored derivative x^(order) of local atom i, order 2..5.
+  // Stored derivative x^(order) of local atom i, dim 0 .. dimension - 1,
+  // order 2..5.
   double derivative(int i, int dim, int order) const;
 
  private:
-  static constexpr int FLAG = 3 * granwave::GEAR5_NHIGH;    // column of the flag in high
-  static constexpr int NHIGH = FLAG + 1;
-  static constexpr int NVALUES = 3 + NHIGH;    // per atom in exchange and restart
+  // Per atom one row, also the per-atom output: a = x'' (x y z, z = 0 in
+  // 2d), the flag (0 = not yet initialised), then x''', x'''', x^(5) with
+  // `dimension` components each: 10 doubles in 2d, 13 in 3d. In 2d a_z and
+  // the flag keep every (x, y) pair 16-byte aligned in the 80-byte row.
+  static constexpr int FLAG = 3;
+  static constexpr int HIGH = 4;    // column of x'''_x
+  // A restart record is its length, this version of the layout, the row:
+  // the version makes it longer than the 14 values (length, a, x''' ..
+  // x^(5) as x y z each, flag) of the former layout in both dimensions.
+  static constexpr double RESTART_LAYOUT = 2.0;
+
+  const int dimension;
+  const int nrow;    // HIGH + GEAR5_NHIGH * dimension
 
   double c0;
   granwave::Gear5Coeffs coeffs;
@@ -57,13 +69,14 @@ class FixGear5 : public Fix {
   int prescribed_bits[3];     // OR of the group bits fix wall/drive moves in x, y, z
   int held_bits[3];           // not integrated: constrained or prescribed
 
-  // per atom: accel = x'' (x y z), also the per-atom output, which must be
-  // a contiguous 3-column array; high = x''', x'''', x^(5), each as x y z,
-  // then the flag (0 = not yet initialised)
-  double **accel;
-  double **high;
+  double **state;
 
   void initialise(int i);
+  // column of x^(order) of component dim in a row, order 2..5
+  int column(int dim, int order) const
+  {
+    return order == 2 ? dim : HIGH + (order - 3) * dimension + dim;
+  }
   template <int DIM> void predict();
   template <int DIM> void correct();
   double inverse_mass(int i) const

@@ -63,10 +63,10 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
 }
 
 // h[0] = x''', h[S] = x'''', h[2S] = x^(5) of one component: S = 1 for a
-// plain array, S = 3 when the x, y, z components of each derivative are
-// interleaved (fix gear5's per-atom layout). T is double, or a GCC vector
-// of doubles (vector_size) that carries several components at once: the
-// same operations, each exactly rounded, so the results are identical.
+// plain array, S = DIM when the DIM components of each derivative are
+// stored together (fix gear5's per-atom layout). T is double, or a GCC
+// vector of doubles (vector_size) that carries several components at once:
+// the same operations, each exactly rounded, so the results are identical.
 
 // Taylor step of all six values; in place works because each line reads
 // only values of higher order that are still the old ones. With on = 0
