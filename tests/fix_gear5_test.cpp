@@ -1,8 +1,9 @@
 /* ----------------------------------------------------------------------
    granwave tests: fix gear5 inside LAMMPS. One atom on stock fix
    spring/self + fix viscous against the analytic damped oscillator,
-   constrained components, 2d, time step changes, and the stored
-   derivatives of a long SI run staying clear of subnormal numbers.
+   constrained components, 2d, time step changes, the stored
+   derivatives of a long SI run staying clear of subnormal numbers, and
+   the per-atom row (output columns, memory, restart) in 2d and 3d.
    Runs serially and under mpirun -np 2 (every rank runs every test).
 ------------------------------------------------------------------------- */
 
@@ -11,7 +12,9 @@
 #include "fix_gear5.h"
 
 #include "atom.h"
+#include "input.h"
 #include "modify.h"
+#include "variable.h"
 
 #include <array>
 #include <cmath>
@@ -283,4 +286,127 @@ TEST_F(LammpsTest, FixGear5NoSubnormalsInLongSiRun)
               values, smallest);
   EXPECT_GT(lmp->atom->natoms, 10);
   EXPECT_EQ(total, 0);
+}
+
+namespace {
+
+// Four atoms on springs (spring/self, unit mass and stiffness: x''' = -v,
+// x'''' = -a, x^(5) = v about the anchors), displaced and moving, some
+// components held; `dim` is 2 or 3.
+std::string springs_deck(int dim)
+{
+  return fmt::format("units lj\n"
+                     "dimension {0}\n"
+                     "atom_style atomic\n"
+                     "atom_modify map array\n"
+                     "region box block -2 3 -2 3 -2 3\n"
+                     "create_box 1 box\n"
+                     "create_atoms 1 single 0 0 0\n"
+                     "create_atoms 1 single 1 0 0\n"
+                     "create_atoms 1 single 0 1 0\n"
+                     "create_atoms 1 single 1 1 0\n"
+                     "mass 1 1.0\n"
+                     "fix s all spring/self 1.0\n"
+                     "displace_atoms all move 0.1 0.2 {1} units box\n"
+                     "velocity all set 0.3 -0.1 {2} units box\n"
+                     "group bottom id 1\n"
+                     "group walls id 2\n"
+                     "timestep 0.01\n",
+                     dim, dim == 3 ? 0.3 : 0.0, dim == 3 ? 0.2 : 0.0);
+}
+
+const std::string springs_gear5 = "fix g all gear5 constrain bottom y constrain walls x\n";
+
+}    // namespace
+
+// The per-atom output is fix gear5's whole per-atom row: a_x a_y a_z, the
+// initialised flag, then x''', x'''', x^(5) with one value per dimension
+// each (10 columns in 2d, 13 in 3d). LAMMPS reads a per-atom array with a
+// stride of size_peratom_cols (f_ID[tag][col] in formulas, atom-style
+// variables): every entry read that way is the row's. memory_usage() is
+// the row per atom: 80 bytes in 2d.
+TEST(FixGear5Layout, PerAtomRowIsTheOutput)
+{
+  for (int dim : {2, 3}) {
+    LAMMPS *lmp = granwave_test::make_lammps();
+    granwave_test::commands(lmp, springs_deck(dim) + springs_gear5 + "run 0");
+    FixGear5 *fix = gear5(lmp);
+    const bool held[4][3] = {{false, true, false}, {true, false, false}, {}, {}};
+    // exact start, so the stored derivatives follow the analytic ones
+    for (int i = 0; i < lmp->atom->nlocal; ++i)
+      for (int d = 0; d < dim; ++d)
+        if (!held[lmp->atom->tag[i] - 1][d]) {
+          const double a = fix->derivative(i, d, 2), v = lmp->atom->v[i][d];
+          fix->prescribe(i, d, a, -v, -a, v);
+        }
+    granwave_test::commands(lmp, "run 300");
+    const int ncol = 4 + 3 * dim;
+    EXPECT_EQ(fix->size_peratom_cols, ncol);
+    EXPECT_EQ(fix->memory_usage(), static_cast<double>(lmp->atom->nmax) * ncol * sizeof(double))
+        << dim << "d";
+    const auto row = gather(lmp, fix->array_atom, ncol);
+    const auto v = gather(lmp, "v");
+    for (int t = 0; t < 4; ++t) {
+      const double *r = &row[t * ncol];
+      for (int c = 0; c < ncol; ++c)
+        EXPECT_EQ(lmp->input->variable->compute_equal(fmt::format("f_g[{}][{}]", t + 1, c + 1)),
+                  r[c])
+            << dim << "d tag " << t + 1 << " column " << c + 1;
+      EXPECT_EQ(r[3], 1.0);
+      if (dim == 2) EXPECT_EQ(r[2], 0.0);
+      for (int d = 0; d < dim; ++d) {
+        const double a = r[d], h3 = r[4 + d], h4 = r[4 + dim + d], h5 = r[4 + 2 * dim + d];
+        if (held[t][d]) {
+          EXPECT_EQ(a, 0.0);
+          EXPECT_EQ(h3, 0.0);
+          EXPECT_EQ(h4, 0.0);
+          EXPECT_EQ(h5, 0.0);
+        } else {
+          // Gear's x^(k) is accurate to O(dt^(6-k)): measured 7e-8, 2e-5,
+          // 4e-3 at dt = 0.01 and amplitudes 0.2-0.4
+          EXPECT_NEAR(h3, -v[3 * t + d], 1e-6) << dim << "d tag " << t + 1 << " dim " << d;
+          EXPECT_NEAR(h4, -a, 1e-4) << dim << "d tag " << t + 1 << " dim " << d;
+          EXPECT_NEAR(h5, v[3 * t + d], 1e-2) << dim << "d tag " << t + 1 << " dim " << d;
+        }
+        const int i = owned(lmp, t + 1);
+        if (i >= 0) {
+          EXPECT_EQ(fix->derivative(i, d, 2), a);
+          EXPECT_EQ(fix->derivative(i, d, 3), h3);
+          EXPECT_EQ(fix->derivative(i, d, 4), h4);
+          EXPECT_EQ(fix->derivative(i, d, 5), h5);
+        }
+      }
+    }
+    delete lmp;
+  }
+}
+
+// run 200 == run 100, write_restart, new instance, read_restart, run 100,
+// bitwise, in 2d and 3d: the rows (x'' .. x^(5), flag) come back exactly.
+TEST(FixGear5Layout, RestartContinuesExactly)
+{
+  for (int dim : {2, 3}) {
+    const std::string file =
+        fmt::format("fix_gear5_{}d_np{}.restart", dim, granwave_test::comm_size());
+    const int ncol = 4 + 3 * dim;
+    LAMMPS *lmp = granwave_test::make_lammps();
+    granwave_test::commands(lmp, springs_deck(dim) + springs_gear5 + "run 200");
+    const auto x_ref = gather(lmp, "x"), v_ref = gather(lmp, "v");
+    const auto row_ref = gather(lmp, gear5(lmp)->array_atom, ncol);
+    delete lmp;
+
+    lmp = granwave_test::make_lammps();
+    granwave_test::commands(lmp,
+                            springs_deck(dim) + springs_gear5 + "run 100\nwrite_restart " + file);
+    delete lmp;
+    lmp = granwave_test::make_lammps();
+    granwave_test::commands(lmp, "read_restart " + file + "\nfix s all spring/self 1.0\n" +
+                                     springs_gear5 + "timestep 0.01\nrun 100");
+    EXPECT_EQ(gather(lmp, "x"), x_ref) << dim << "d";
+    EXPECT_EQ(gather(lmp, "v"), v_ref) << dim << "d";
+    EXPECT_EQ(gather(lmp, gear5(lmp)->array_atom, ncol), row_ref) << dim << "d";
+    delete lmp;
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (granwave_test::comm_rank() == 0) std::remove(file.c_str());
+  }
 }
