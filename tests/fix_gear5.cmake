@@ -20,3 +20,8 @@ granwave_error_test(fix_gear5_c0_missing gear5_bad.lmp "c0 needs a value" -var a
 granwave_error_test(fix_gear5_bad_c0 gear5_bad.lmp "c0 0.15: use 3/20 or 3/16" -var args "c0 0.15")
 granwave_error_test(fix_gear5_z_in_2d gear5_bad.lmp "cannot constrain z for a 2d simulation"
                     -var args "constrain bottom yz" -var dim 2)
+# a restart of the former per-atom layout: an error, not garbage
+granwave_error_test(fix_gear5_old_layout_restart_2d gear5_old_restart.lmp
+                    "restart record of 14 values is not the 2d layout" -var dim 2)
+granwave_error_test(fix_gear5_old_layout_restart_3d gear5_old_restart.lmp
+                    "restart record of 14 values is not the 3d layout" -var dim 3)
