@@ -17,6 +17,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "simd.h"
 #include "update.h"
 
 #include <cstring>
@@ -199,7 +200,7 @@ void FixGear5::final_integrate()
 ------------------------------------------------------------------------- */
 
 namespace {
-typedef double double2 __attribute__((vector_size(2 * sizeof(double))));
+using granwave::double2;
 
 // an atom's DIM components as N values of type T
 template <int DIM> struct Lanes {
