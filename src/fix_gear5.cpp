@@ -30,8 +30,11 @@ using namespace FixConst;
 FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dimension(domain->dimension),
     nrow(HIGH + granwave::GEAR5_NHIGH * domain->dimension), c0(granwave::GEAR5_C0_3_20),
-    state(nullptr)
+    state(nullptr), avx2(0)
 {
+#if defined(GRANWAVE_AVX2)
+  avx2 = granwave::use_avx2() ? 1 : 0;
+#endif
   time_integrate = 1;
   restart_peratom = 1;
   create_attribute = 1;
@@ -192,123 +195,253 @@ void FixGear5::final_integrate()
 
 /* ----------------------------------------------------------------------
    held components go through the same arithmetic with a zero increment,
-   so all components of an atom take one code path; in 2D, x and y are one
-   vector of two doubles (SSE2, part of x86-64). Each atom's state is
-   copied to local variables and back: the per-atom arrays might alias as
-   far as the compiler knows, which would force a reload after every store.
-   In a row, x''', x'''', x^(5) follow each other with DIM components each.
+   so all components of an atom take one code path. In 2D, x and y are one
+   vector of two doubles (SSE2, part of x86-64) and, on CPUs with AVX2,
+   two atoms share one vector of four: the same operations lane by lane,
+   so the same results. Each atom's state is copied to local variables and
+   back, and the loop reads its constants from a local Sweep: the per-atom
+   arrays might alias anything else as far as the compiler knows, which
+   would force a reload after every store. In a row, x''', x'''', x^(5)
+   follow each other with DIM components each.
 ------------------------------------------------------------------------- */
 
 namespace {
 using granwave::double2;
+using granwave::double4;
 
-// an atom's DIM components as N values of type T
-template <int DIM> struct Lanes {
+// P atoms of DIM components as N values of type T per derivative
+template <int DIM, int P> struct Pack;
+template <> struct Pack<3, 1> {
   using T = double;
-  static constexpr int N = DIM;
+  static constexpr int N = 3;
+  static void load(T *dst, const double *const *row, int col)
+  {
+    for (int l = 0; l < N; l++) dst[l] = row[0][col + l];
+  }
+  static void store(double *const *row, int col, const T *src)
+  {
+    for (int l = 0; l < N; l++) row[0][col + l] = src[l];
+  }
+  template <class F> static void lanes(F value, T *dst)
+  {
+    for (int l = 0; l < N; l++) dst[l] = value(0, l);
+  }
 };
-template <> struct Lanes<2> {
+template <> struct Pack<2, 1> {
   using T = double2;
   static constexpr int N = 1;
+  static void load(T *dst, const double *const *row, int col)
+  {
+    memcpy(dst, row[0] + col, sizeof(T));
+  }
+  static void store(double *const *row, int col, const T *src)
+  {
+    memcpy(row[0] + col, src, sizeof(T));
+  }
+  template <class F> static void lanes(F value, T *dst) { dst[0] = T{value(0, 0), value(0, 1)}; }
+};
+template <> struct Pack<2, 2> {
+  using T = double4;
+  static constexpr int N = 1;
+  static void load(T *dst, const double *const *row, int col)
+  {
+    double2 a, b;
+    memcpy(&a, row[0] + col, sizeof(a));
+    memcpy(&b, row[1] + col, sizeof(b));
+    dst[0] = T{a[0], a[1], b[0], b[1]};
+  }
+  static void store(double *const *row, int col, const T *src)
+  {
+    const double2 a = {src[0][0], src[0][1]}, b = {src[0][2], src[0][3]};
+    memcpy(row[0] + col, &a, sizeof(a));
+    memcpy(row[1] + col, &b, sizeof(b));
+  }
+  template <class F> static void lanes(F value, T *dst)
+  {
+    dst[0] = T{value(0, 0), value(0, 1), value(1, 0), value(1, 1)};
+  }
 };
 
-template <int DIM> struct State {
-  using T = typename Lanes<DIM>::T;
-  static constexpr int N = Lanes<DIM>::N;
-  static constexpr int W = sizeof(T) / sizeof(double);
-  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N];
-
-  static void load(T *dst, const double *src)
-  {
-    for (int l = 0; l < N; l++) memcpy(&dst[l], src + l * W, sizeof(T));
-  }
-  static void store(double *dst, const T *src)
-  {
-    for (int l = 0; l < N; l++) memcpy(dst + l * W, &src[l], sizeof(T));
-  }
-  State(const double *xi, const double *vi, const double *ai, const double *hi)
-  {
-    load(x, xi);
-    load(v, vi);
-    load(a, ai);
-    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) load(h[k], hi + DIM * k);
-  }
-  void store(double *xi, double *vi, double *ai, double *hi) const
-  {
-    store(xi, x);
-    store(vi, v);
-    store(ai, a);
-    for (int k = 0; k < granwave::GEAR5_NHIGH; k++) store(hi + DIM * k, h[k]);
-  }
-  // 1 for the components that are integrated, 0 for the held ones
-  // (built in registers: a vector load of values just stored one by one
-  // would stall on store forwarding)
-  static void free_components(int mask, const int *held, T *on)
-  {
-    auto flag = [&](int d) { return (mask & held[d]) ? 0.0 : 1.0; };
-    if constexpr (W == 2)
-      on[0] = T{flag(0), flag(1)};
-    else
-      for (int d = 0; d < DIM; d++) on[d] = flag(d);
-  }
-};
+// 1 for the components that are integrated, 0 for the held ones (built in
+// registers: a vector load of values just stored one by one would stall
+// on store forwarding)
+template <int DIM, int P>
+inline void free_components(const int *mask, const int *held, const int *atom,
+                            typename Pack<DIM, P>::T *on)
+{
+  Pack<DIM, P>::lanes([&](int p, int d) { return (mask[atom[p]] & held[d]) ? 0.0 : 1.0; }, on);
+}
 }    // namespace
 
-template <int DIM> void FixGear5::predict()
-{
-  using S = State<DIM>;
-  double **x = atom->x;
-  double **v = atom->v;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const granwave::Gear5Coeffs c = coeffs;
-  const int gbit = groupbit;
-  int held[DIM];
-  for (int d = 0; d < DIM; d++) held[d] = held_bits[d];
+struct FixGear5::Sweep {
+  double *x, *v;
+  const double *f;
+  double *state;
+  int nrow, gbit;
+  const int *mask, *type;
+  int held[3];
+  granwave::Gear5Coeffs c;
+  double ftm2v;
+  const double *rmass, *mass;
+};
 
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & gbit)) continue;
-    // atoms created during the run (create_attribute)
-    double *row = state[i];
-    if (row[FLAG] == 0.0) initialise(i);
-    S s(x[i], v[i], row, row + HIGH);
-    typename S::T on[S::N];
-    S::free_components(mask[i], held, on);
-    for (int l = 0; l < S::N; l++)
-      granwave::gear5_predict<S::N>(c, s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
-    s.store(x[i], v[i], row, row + HIGH);
+template <int DIM, int P>
+__attribute__((always_inline)) inline void FixGear5::predict_atoms(const Sweep &s, const int *atom)
+{
+  using K = Pack<DIM, P>;
+  using T = typename K::T;
+  constexpr int N = K::N;
+  double *xr[P], *vr[P], *row[P];
+  for (int p = 0; p < P; p++) {
+    xr[p] = s.x + 3 * atom[p];
+    vr[p] = s.v + 3 * atom[p];
+    row[p] = s.state + s.nrow * atom[p];
   }
+  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N];
+  K::load(x, xr, 0);
+  K::load(v, vr, 0);
+  K::load(a, row, 0);
+  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, HIGH + DIM * k);
+  free_components<DIM, P>(s.mask, s.held, atom, on);
+  for (int l = 0; l < N; l++) granwave::gear5_predict<N>(s.c, x[l], v[l], a[l], &h[0][l], on[l]);
+  K::store(xr, 0, x);
+  K::store(vr, 0, v);
+  K::store(row, 0, a);
+  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::store(row, HIGH + DIM * k, h[k]);
+}
+
+template <int DIM, int P>
+__attribute__((always_inline)) inline void FixGear5::correct_atoms(const Sweep &s, const int *atom)
+{
+  using K = Pack<DIM, P>;
+  using T = typename K::T;
+  constexpr int N = K::N;
+  double *xr[P], *vr[P], *row[P];
+  const double *fr[P];
+  double fm[P];
+  for (int p = 0; p < P; p++) {
+    const int i = atom[p];
+    xr[p] = s.x + 3 * i;
+    vr[p] = s.v + 3 * i;
+    fr[p] = s.f + 3 * i;
+    row[p] = s.state + s.nrow * i;
+    fm[p] = s.ftm2v * (s.rmass ? 1.0 / s.rmass[i] : 1.0 / s.mass[s.type[i]]);
+  }
+  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N], f[N], fmv[N];
+  K::load(x, xr, 0);
+  K::load(v, vr, 0);
+  K::load(a, row, 0);
+  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, HIGH + DIM * k);
+  K::load(f, fr, 0);
+  free_components<DIM, P>(s.mask, s.held, atom, on);
+  K::lanes([&](int p, int) { return fm[p]; }, fmv);
+  for (int l = 0; l < N; l++)
+    granwave::gear5_correct<N>(s.c, fmv[l] * f[l], x[l], v[l], a[l], &h[0][l], on[l]);
+  K::store(xr, 0, x);
+  K::store(vr, 0, v);
+  K::store(row, 0, a);
+  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::store(row, HIGH + DIM * k, h[k]);
 }
 
 /* ---------------------------------------------------------------------- */
 
-template <int DIM> void FixGear5::correct()
+FixGear5::Sweep FixGear5::sweep() const
 {
-  using S = State<DIM>;
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const double ftm2v = force->ftm2v;
-  const granwave::Gear5Coeffs c = coeffs;
-  const int gbit = groupbit;
-  int held[DIM];
-  for (int d = 0; d < DIM; d++) held[d] = held_bits[d];
+  Sweep s;
+  s.x = atom->x[0];
+  s.v = atom->v[0];
+  s.f = atom->f[0];
+  s.state = state[0];
+  s.nrow = nrow;
+  s.gbit = groupbit;
+  s.mask = atom->mask;
+  s.type = atom->type;
+  for (int d = 0; d < 3; d++) s.held[d] = held_bits[d];
+  s.c = coeffs;
+  s.ftm2v = force->ftm2v;
+  s.rmass = atom->rmass;
+  s.mass = atom->mass;
+  return s;
+}
 
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & gbit)) continue;
-    const double fm = ftm2v * inverse_mass(i);
-    double *row = state[i];
-    S s(x[i], v[i], row, row + HIGH);
-    typename S::T on[S::N], fi[S::N];
-    S::free_components(mask[i], held, on);
-    S::load(fi, f[i]);
-    for (int l = 0; l < S::N; l++)
-      granwave::gear5_correct<S::N>(c, fm * fi[l], s.x[l], s.v[l], s.a[l], &s.h[0][l], on[l]);
-    s.store(x[i], v[i], row, row + HIGH);
+/* ----------------------------------------------------------------------
+   atoms created during the run (create_attribute) start at the predictor
+------------------------------------------------------------------------- */
+
+template <int DIM> void FixGear5::predict()
+{
+  const Sweep s = sweep();
+  const int nlocal = atom->nlocal;
+  int i = 0;
+#if defined(GRANWAVE_AVX2)
+  if constexpr (DIM == 2)
+    if (avx2) i = predict_pairs(s);
+#endif
+  for (; i < nlocal; i++) {
+    if (!(s.mask[i] & s.gbit)) continue;
+    if (s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
+    predict_atoms<DIM, 1>(s, &i);
   }
 }
+
+template <int DIM> void FixGear5::correct()
+{
+  const Sweep s = sweep();
+  const int nlocal = atom->nlocal;
+  int i = 0;
+#if defined(GRANWAVE_AVX2)
+  if constexpr (DIM == 2)
+    if (avx2) i = correct_pairs(s);
+#endif
+  for (; i < nlocal; i++)
+    if (s.mask[i] & s.gbit) correct_atoms<DIM, 1>(s, &i);
+}
+
+#if defined(GRANWAVE_AVX2)
+/* ----------------------------------------------------------------------
+   2d, atoms i and i + 1 in one AVX2 vector when both are in the group;
+   returns the atoms done. The Sweep is copied so that it is a local the
+   calls to initialise() cannot touch (no reloads in the loop).
+------------------------------------------------------------------------- */
+
+__attribute__((target("avx2"))) int FixGear5::predict_pairs(const Sweep &sweep)
+{
+  const Sweep s = sweep;
+  const int nlocal = atom->nlocal;
+  int i = 0;
+  for (; i + 1 < nlocal; i += 2) {
+    const int two[2] = {i, i + 1};
+    bool in[2];
+    for (int p = 0; p < 2; p++) {
+      in[p] = s.mask[two[p]] & s.gbit;
+      if (in[p] && s.state[s.nrow * two[p] + FLAG] == 0.0) initialise(two[p]);
+    }
+    if (in[0] && in[1])
+      predict_atoms<2, 2>(s, two);
+    else
+      for (int p = 0; p < 2; p++)
+        if (in[p]) predict_atoms<2, 1>(s, two + p);
+  }
+  return i;
+}
+
+__attribute__((target("avx2"))) int FixGear5::correct_pairs(const Sweep &sweep)
+{
+  const Sweep s = sweep;
+  const int nlocal = atom->nlocal;
+  int i = 0;
+  for (; i + 1 < nlocal; i += 2) {
+    const int two[2] = {i, i + 1};
+    const bool in[2] = {(s.mask[i] & s.gbit) != 0, (s.mask[i + 1] & s.gbit) != 0};
+    if (in[0] && in[1])
+      correct_atoms<2, 2>(s, two);
+    else
+      for (int p = 0; p < 2; p++)
+        if (in[p]) correct_atoms<2, 1>(s, two + p);
+  }
+  return i;
+}
+#endif
 
 /* ---------------------------------------------------------------------- */
 

@@ -74,7 +74,7 @@ inline Gear5Coeffs gear5_coeffs(double dt, double c0)
 // are scaled by 0 or 1, both exact, so free and held components share one
 // branch-free code path.
 template <int S = 1, class T = double>
-inline void gear5_predict(const Gear5Coeffs &c, T &x, T &v, T &a, T *h, T on = T{} + 1.0)
+inline void gear5_predict(const Gear5Coeffs &c, T &x, T &v, T &a, T *h, const T &on = T{} + 1.0)
 {
   x += on * (c.dt * (v + c.h2 * (a + c.h3 * (h[0] + c.h4 * (h[S] + c.h5 * h[2 * S])))));
   v += on * (c.dt * (a + c.h2 * (h[0] + c.h3 * (h[S] + c.h4 * h[2 * S]))));
@@ -83,24 +83,29 @@ inline void gear5_predict(const Gear5Coeffs &c, T &x, T &v, T &a, T *h, T on = T
   h[S] += on * (c.dt * h[2 * S]);
 }
 
-template <class T> inline T gear5_flush(T value, double tiny)
+// (in place, and T only by reference: no vector is passed by value, whose
+// calling convention would depend on the instruction set)
+template <class T> inline void gear5_flush(T &value, double tiny)
 {
-  return (value < tiny && value > -tiny) ? T{} : value;
+  value = (value < tiny && value > -tiny) ? T{} : value;
 }
 
 // Correction from the acceleration evaluated at the predicted state. With
 // on = 0 the correction is zero: x, v and a keep their values exactly.
 template <int S = 1, class T = double>
-inline void gear5_correct(const Gear5Coeffs &c, T a_new, T &x, T &v, T &a, T *h,
-                          T on = T{} + 1.0)
+inline void gear5_correct(const Gear5Coeffs &c, const T &a_new, T &x, T &v, T &a, T *h,
+                          const T &on = T{} + 1.0)
 {
   const T delta = on * (a_new - a);
   x += c.k0 * delta;
   v += c.k1 * delta;
   a = on != 0.0 ? a_new : a;
-  h[0] = gear5_flush(h[0] + c.k3 * delta, c.tiny3);
-  h[S] = gear5_flush(h[S] + c.k4 * delta, c.tiny4);
-  h[2 * S] = gear5_flush(h[2 * S] + c.k5 * delta, c.tiny5);
+  h[0] += c.k3 * delta;
+  h[S] += c.k4 * delta;
+  h[2 * S] += c.k5 * delta;
+  gear5_flush(h[0], c.tiny3);
+  gear5_flush(h[S], c.tiny4);
+  gear5_flush(h[2 * S], c.tiny5);
 }
 
 }    // namespace granwave

@@ -83,15 +83,10 @@ inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants
 
 #if defined(GRANWAVE_AVX2)
 // hertz_bonds_2d with V = double4, compiled for AVX2 (src/hertz_bonds_avx2.cpp);
-// call only if cpu_has_avx2()
+// call only if use_avx2()
 int hertz_bonds_2d_avx2(bool damp, bool newton_pair, const BondIndex *bond, int nbonds,
                         const BondConstants *coeffs, int stride, const double *x,
                         const double *v, const double *radius, double *f, int nlocal);
-
-inline bool cpu_has_avx2()
-{
-  return __builtin_cpu_supports("avx2");
-}
 #endif
 
 }    // namespace granwave

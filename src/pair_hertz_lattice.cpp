@@ -45,7 +45,7 @@ PairHertzLattice::PairHertzLattice(LAMMPS *lmp) :
   single_extra = 3;
   svector = new double[single_extra];
 #if defined(GRANWAVE_AVX2)
-  avx2 = granwave::cpu_has_avx2() ? 1 : 0;
+  avx2 = granwave::use_avx2() ? 1 : 0;
 #else
   avx2 = 0;
 #endif

@@ -1,9 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
    granwave: packed doubles for the hot loops (GCC vector extension).
    double2 is one SSE2 register, part of every x86-64 CPU, so kernels
-   written with it need no -march flag; double4 (AVX) exists only in a
-   translation unit compiled for AVX2 (src/hertz_bonds_avx2.cpp), called
-   when the CPU has it. Each lane does the same correctly rounded
+   written with it need no -march flag; double4 (AVX) is used only in code
+   compiled for AVX2 (src/hertz_bonds_avx2.cpp, functions with
+   target("avx2")) and called when the CPU has it. Each lane does the same correctly rounded
    operations as scalar code (no FMA), so results are bitwise the same.
 ------------------------------------------------------------------------- */
 
@@ -11,6 +11,7 @@
 #define GRANWAVE_SIMD_H
 
 #include <cmath>
+#include <cstdlib>
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
@@ -31,12 +32,22 @@ inline double2 sqrt_lanes(double2 a)
 #endif
 }
 
-#ifdef __AVX__
+// (code with double4 arithmetic belongs in functions compiled for AVX2)
 typedef double double4 __attribute__((vector_size(4 * sizeof(double))));
 
+#ifdef __AVX__
 inline double4 sqrt_lanes(double4 a)
 {
   return _mm256_sqrt_pd(a);
+}
+#endif
+
+#if defined(GRANWAVE_AVX2)
+// the AVX2 loops run unless the CPU lacks AVX2 or the environment sets
+// GRANWAVE_NO_AVX2 (the two paths give the same bits; tests compare them)
+inline bool use_avx2()
+{
+  return __builtin_cpu_supports("avx2") && !std::getenv("GRANWAVE_NO_AVX2");
 }
 #endif
 

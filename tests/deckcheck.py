@@ -14,15 +14,17 @@ MPIRUN = shlex.split(os.environ.get("GRANWAVE_MPIRUN", "mpirun"))
 DECKS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "decks")
 
 
-def run(deck, cwd, np_=1, **variables):
+def run(deck, cwd, np_=1, env=None, **variables):
     """Run DECK (a file in tests/decks) in CWD with -var NAME VALUE for
-    each keyword; return the log text. Fails on a non-zero exit."""
+    each keyword and ENV (a dict) added to the environment; return the log
+    text. Fails on a non-zero exit."""
     cmd = [] if np_ == 1 else MPIRUN + ["-np", str(np_)]
     cmd += [LMP, "-in", os.path.join(DECKS, deck), "-log", "log.lammps", "-screen", "none",
             "-nocite"]
     for name, value in variables.items():
         cmd += ["-var", name, str(value)]
-    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True,
+                          env=dict(os.environ, **(env or {})))
     log = open(os.path.join(cwd, "log.lammps")).read() if os.path.exists(
         os.path.join(cwd, "log.lammps")) else ""
     if proc.returncode != 0:

@@ -105,7 +105,7 @@ template <bool DAMP> void expect_bitwise(bool per_bond_coeffs, bool newton_pair)
   for (std::size_t k = 0; k < ref.size(); ++k) ASSERT_EQ(sse2[k], ref[k]) << "SSE2, value " << k;
 
 #if defined(GRANWAVE_AVX2)
-  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  if (!use_avx2()) GTEST_SKIP() << "no AVX2 on this CPU (or GRANWAVE_NO_AVX2 set)";
   const auto avx2 = packed_forces<DAMP>(
       p, newton_pair, [&](auto... a) { return hertz_bonds_2d_avx2(DAMP, newton_pair, a...); });
   for (std::size_t k = 0; k < ref.size(); ++k) ASSERT_EQ(avx2[k], ref[k]) << "AVX2, value " << k;
