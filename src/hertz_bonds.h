@@ -48,6 +48,12 @@ inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants
     memcpy(&a, p, sizeof(a));
     return a;
   };
+  // the force on i is summed in a register over a run of bonds of the same
+  // atom i (the pair lists each atom's bonds together) and stored when the
+  // run ends: no bond of the run has i as its j, and the order of the
+  // terms, memory value first, is the scalar loop's
+  int iacc = -1;
+  double2 facc = {0.0, 0.0};
   int n = 0;
   for (; n + L <= nbonds; n += L) {
     const BondIndex *b = bond + n;
@@ -70,14 +76,19 @@ inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants
       continue;
     for (int k = 0; k < L; ++k) {
       const double2 fk = {fx[k], fy[k]};
-      const double2 fi = row(f + 3 * b[k].i) + fk;
-      memcpy(f + 3 * b[k].i, &fi, sizeof(fi));
+      if (b[k].i != iacc) {
+        if (iacc >= 0) memcpy(f + 3 * iacc, &facc, sizeof(facc));
+        iacc = b[k].i;
+        facc = row(f + 3 * iacc);
+      }
+      facc += fk;
       if (NEWTON_PAIR || b[k].j < nlocal) {
         const double2 fj = row(f + 3 * b[k].j) - fk;
         memcpy(f + 3 * b[k].j, &fj, sizeof(fj));
       }
     }
   }
+  if (iacc >= 0) memcpy(f + 3 * iacc, &facc, sizeof(facc));
   return n;
 }
 
