@@ -102,6 +102,7 @@ int FixWallDrive::setmask()
 {
   int mask = 0;
   mask |= PRE_EXCHANGE;
+  mask |= PRE_NEIGHBOR;
   mask |= POST_INTEGRATE;
   mask |= END_OF_STEP;
   return mask;
@@ -145,16 +146,38 @@ void FixWallDrive::impose(double t, bool derivatives)
   u_imposed = s.d[0];
   double **x = atom->x;
   double **v = atom->v;
-  int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
+  for (const int i : members) {
+    x[i][dim] = xorigin[i] + s.d[0];
+    v[i][dim] = s.d[1];
+    if (derivatives)
+      for (auto gear : gears) gear->prescribe(i, dim, s.d[2], s.d[3], s.d[4], s.d[5]);
+  }
+}
 
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) {
-      x[i][dim] = xorigin[i] + s.d[0];
-      v[i][dim] = s.d[1];
-      if (derivatives)
-        for (auto gear : gears) gear->prescribe(i, dim, s.d[2], s.d[3], s.d[4], s.d[5]);
-    }
+/* ----------------------------------------------------------------------
+   the wall is a small part of the atoms: impose() visits only its list
+------------------------------------------------------------------------- */
+
+void FixWallDrive::find_members()
+{
+  const int *mask = atom->mask;
+  members.clear();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) members.push_back(i);
+}
+
+/* ----------------------------------------------------------------------
+   after atoms changed procs or were sorted, before the neighbor build
+------------------------------------------------------------------------- */
+
+void FixWallDrive::setup_pre_neighbor()
+{
+  find_members();
+}
+
+void FixWallDrive::pre_neighbor()
+{
+  find_members();
 }
 
 /* ----------------------------------------------------------------------
@@ -164,6 +187,7 @@ void FixWallDrive::impose(double t, bool derivatives)
 
 void FixWallDrive::setup_pre_exchange()
 {
+  find_members();
   u_before_setup = u_imposed;
   impose(drive_time(), false);
 }

@@ -23,6 +23,8 @@ class FixWallDrive : public Fix {
   void init() override;
   void reset_dt() override;
   void setup_pre_exchange() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
   void setup(int) override;
   void post_integrate() override;
   void end_of_step() override;
@@ -54,7 +56,10 @@ class FixWallDrive : public Fix {
   double u_imposed;               // displacement u last imposed on the atoms
   double u_before_setup;          // u_imposed before the latest set-up
   std::vector<class FixGear5 *> gears;    // integrators whose stored derivatives follow u(t)
+  std::vector<int> members;    // local indices of the group's atoms, until atoms move between
+                               // procs or are sorted (at the next neighbor build)
 
+  void find_members();
   double drive_time() const;
   void impose(double t, bool derivatives);
 };
