@@ -36,13 +36,22 @@ template <class V, class F, std::size_t... K> inline V lanes_of(F value, std::in
 // coeffs[n * stride] (stride 0: one entry for all bonds); with NEWTON_PAIR
 // false, ghosts (j >= nlocal) get no force. Bonds are summed into f in
 // list order, as a scalar loop would, so the forces are bitwise its forces.
-template <bool DAMP, bool NEWTON_PAIR, class V>
-inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
-                          int stride, const double *x, const double *v, const double *radius,
-                          double *f, int nlocal)
+// (UNIFORM: stride 0, the constants are loop invariants)
+template <bool DAMP, bool NEWTON_PAIR, bool UNIFORM, class V>
+inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
+                               const double *x, const double *v, const double *radius,
+                               double *f, int nlocal)
 {
   constexpr int L = sizeof(V) / sizeof(double);
+  // (coeffs may be empty then)
+  if (nbonds < L) return 0;
   const auto lane = std::make_index_sequence<L>();
+  auto constants = [&](int n, double BondConstants::*member) {
+    return lanes_of<V>([&](int k) { return coeffs[UNIFORM ? 0 : n + k].*member; }, lane);
+  };
+  const V g0 = UNIFORM ? constants(0, &BondConstants::g) : V{};
+  const V cn0 = UNIFORM ? constants(0, &BondConstants::cn) : V{};
+  const V cs0 = UNIFORM ? constants(0, &BondConstants::cs) : V{};
   auto row = [](const double *p) {
     double2 a;
     memcpy(&a, p, sizeof(a));
@@ -62,15 +71,14 @@ inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants
       del[k] = row(x + 3 * b[k].i) - row(x + 3 * b[k].j);
       vij[k] = DAMP ? row(v + 3 * b[k].i) - row(v + 3 * b[k].j) : double2{};
     }
-    auto c = [&](int k) { return coeffs[(n + k) * stride]; };
     V fx, fy;
     if (!hertz_contact_2d_lanes<DAMP>(
             lanes_of<V>([&](int k) { return del[k][0]; }, lane),
             lanes_of<V>([&](int k) { return del[k][1]; }, lane),
             lanes_of<V>([&](int k) { return radius[b[k].i] + radius[b[k].j]; }, lane),
-            lanes_of<V>([&](int k) { return c(k).g; }, lane),
-            lanes_of<V>([&](int k) { return c(k).cn; }, lane),
-            lanes_of<V>([&](int k) { return c(k).cs; }, lane),
+            UNIFORM ? g0 : constants(n, &BondConstants::g),
+            UNIFORM ? cn0 : constants(n, &BondConstants::cn),
+            UNIFORM ? cs0 : constants(n, &BondConstants::cs),
             lanes_of<V>([&](int k) { return vij[k][0]; }, lane),
             lanes_of<V>([&](int k) { return vij[k][1]; }, lane), fx, fy))
       continue;
@@ -90,6 +98,17 @@ inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants
   }
   if (iacc >= 0) memcpy(f + 3 * iacc, &facc, sizeof(facc));
   return n;
+}
+
+template <bool DAMP, bool NEWTON_PAIR, class V>
+inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
+                          int stride, const double *x, const double *v, const double *radius,
+                          double *f, int nlocal)
+{
+  return stride ? hertz_bonds_2d_loop<DAMP, NEWTON_PAIR, false, V>(bond, nbonds, coeffs, x, v,
+                                                                    radius, f, nlocal)
+                : hertz_bonds_2d_loop<DAMP, NEWTON_PAIR, true, V>(bond, nbonds, coeffs, x, v,
+                                                                   radius, f, nlocal);
 }
 
 #if defined(GRANWAVE_AVX2)

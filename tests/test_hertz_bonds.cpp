@@ -129,3 +129,24 @@ TEST(HertzBonds, NewtonOffLeavesGhostsAlone)
 {
   expect_bitwise<true>(false, false);
 }
+
+// Fewer bonds than lanes (a proc with no or few bonds): nothing is done
+// and nothing is read, not even the constants (an empty list has none).
+TEST(HertzBonds, FewerBondsThanLanesReadNothing)
+{
+  double f[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ((hertz_bonds_2d<true, true, double2>(nullptr, 0, nullptr, 0, nullptr, nullptr,
+                                                 nullptr, f, 0)),
+            0);
+  const BondIndex one[1] = {{0, 1}};
+  EXPECT_EQ((hertz_bonds_2d<true, true, double2>(one, 1, nullptr, 0, nullptr, nullptr, nullptr,
+                                                 f, 2)),
+            0);
+#if defined(GRANWAVE_AVX2)
+  if (!use_avx2()) GTEST_SKIP() << "no AVX2 on this CPU (or GRANWAVE_NO_AVX2 set)";
+  const BondIndex three[3] = {{0, 1}, {0, 1}, {0, 1}};
+  EXPECT_EQ(hertz_bonds_2d_avx2(true, true, three, 3, nullptr, 0, nullptr, nullptr, nullptr, f, 2),
+            0);
+#endif
+  for (double fk : f) EXPECT_EQ(fk, 0.0);
+}
