@@ -160,21 +160,34 @@ TEST(FixGear5Oscillator, TimestepChangeBetweenRuns)
   EXPECT_EQ(split, coarse);
 }
 
+namespace {
+
+// four unit-mass atoms on unit springs (spring/self) at the corners of a
+// unit square, in `dim` dimensions
+std::string four_springs(int dim)
+{
+  return fmt::format("units lj\n"
+                     "dimension {}\n"
+                     "atom_style atomic\n"
+                     "atom_modify map array\n"
+                     "region box block -2 3 -2 3 -2 3\n"
+                     "create_box 1 box\n"
+                     "create_atoms 1 single 0 0 0\n"
+                     "create_atoms 1 single 1 0 0\n"
+                     "create_atoms 1 single 0 1 0\n"
+                     "create_atoms 1 single 1 1 0\n"
+                     "mass 1 1.0\n"
+                     "fix s all spring/self 1.0\n",
+                     dim);
+}
+
+}    // namespace
+
 // 3d: constrained components never move (bitwise), have v = 0 and a = 0;
 // the others follow the harmonic solution x0 + A cos(t).
 TEST_F(LammpsTest, FixGear5ConstrainedComponents)
 {
-  run("units lj\n"
-      "atom_style atomic\n"
-      "atom_modify map array\n"
-      "region box block -2 3 -2 3 -2 3\n"
-      "create_box 1 box\n"
-      "create_atoms 1 single 0 0 0\n"
-      "create_atoms 1 single 1 0 0\n"
-      "create_atoms 1 single 0 1 0\n"
-      "create_atoms 1 single 1 1 0\n"
-      "mass 1 1.0\n"
-      "fix s all spring/self 1.0\n"
+  run(four_springs(3) +
       "displace_atoms all move 0.1 0.2 0.3 units box\n"
       "group bottom id 1 3\n"
       "group walls id 2 3\n"
@@ -295,24 +308,13 @@ namespace {
 // components held; `dim` is 2 or 3.
 std::string springs_deck(int dim)
 {
-  return fmt::format("units lj\n"
-                     "dimension {0}\n"
-                     "atom_style atomic\n"
-                     "atom_modify map array\n"
-                     "region box block -2 3 -2 3 -2 3\n"
-                     "create_box 1 box\n"
-                     "create_atoms 1 single 0 0 0\n"
-                     "create_atoms 1 single 1 0 0\n"
-                     "create_atoms 1 single 0 1 0\n"
-                     "create_atoms 1 single 1 1 0\n"
-                     "mass 1 1.0\n"
-                     "fix s all spring/self 1.0\n"
-                     "displace_atoms all move 0.1 0.2 {1} units box\n"
-                     "velocity all set 0.3 -0.1 {2} units box\n"
+  return four_springs(dim) +
+         fmt::format("displace_atoms all move 0.1 0.2 {} units box\n"
+                     "velocity all set 0.3 -0.1 {} units box\n"
                      "group bottom id 1\n"
                      "group walls id 2\n"
                      "timestep 0.01\n",
-                     dim, dim == 3 ? 0.3 : 0.0, dim == 3 ? 0.2 : 0.0);
+                     dim == 3 ? 0.3 : 0.0, dim == 3 ? 0.2 : 0.0);
 }
 
 const std::string springs_gear5 = "fix g all gear5 constrain bottom y constrain walls x\n";
