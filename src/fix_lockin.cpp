@@ -157,24 +157,33 @@ void FixLockin::sample()
   gram_partial += phi * phi.transpose();
   nsamples_partial += 1.0;
 
-  double **f = atom->f;
+  // the basis values and all pointers as locals: the stores into sums
+  // could otherwise alias them and force a reload per term
+  double basis[NB];
+  for (int b = 0; b < NB; b++) basis[b] = phi(b);
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  double **accel = accel_fix ? accel_fix->array_atom : nullptr;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double a[2];
-    if (accel) {
-      a[0] = accel[i][0];
-      a[1] = accel[i][1];
-    } else {
-      const double fm = force->ftm2v / (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
-      a[0] = fm * f[i][0];
-      a[1] = fm * f[i][1];
-    }
-    double *s = &sums[i][2 * NB];
-    for (int d = 0; d < 2; d++)
-      for (int b = 0; b < NB; b++) s[d * NB + b] += a[d] * phi(b);
+  const int gbit = groupbit;
+  double *sum = sums[0];
+  auto add = [&](int i, double ax, double ay) {
+    double *s = sum + static_cast<bigint>(NSUMS) * i + 2 * NB;
+    for (int b = 0; b < NB; b++) s[b] += ax * basis[b];
+    for (int b = 0; b < NB; b++) s[NB + b] += ay * basis[b];
+  };
+  if (accel_fix) {
+    double *const *accel = accel_fix->array_atom;
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & gbit) add(i, accel[i][0], accel[i][1]);
+  } else {
+    double *const *f = atom->f;
+    const double ftm2v = force->ftm2v;
+    const double *rmass = atom->rmass, *mass = atom->mass;
+    const int *type = atom->type;
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & gbit) {
+        const double fm = ftm2v / (rmass ? rmass[i] : mass[type[i]]);
+        add(i, fm * f[i][0], fm * f[i][1]);
+      }
   }
 }
 
