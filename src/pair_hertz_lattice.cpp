@@ -320,35 +320,50 @@ void PairHertzLattice::build_bond_list()
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
-  bonds.clear();
-  bond_coeffs.clear();
-  bool uniform = true;
-  for (int i = 0; i < nlocal; ++i)
-    for (int n = 0; n < fix_bonds->npartner[i]; ++n) {
-      const tagint jtag = fix_bonds->partner[i][n];
-      int j = atom->map(jtag);
-      // a partner that is not even a ghost here is too far away to touch
-      if (j < 0) continue;
-      j = domain->closest_image(i, j);
-      if (!(tag[i] < jtag || (!newton_pair && j >= nlocal))) continue;
-      const int itype = type[i];
-      const int jtype = type[j];
-      const double meff = effective_mass(rmass[i], rmass[j]);
-      bonds.push_back({i, j});
-      // a monodisperse packing needs one set of constants, not one per
-      // bond: per-bond entries start with the first bond that differs
-      const granwave::BondConstants c = {hertz_stiffness(Y[itype][jtype], radius[i], radius[j]),
-                            gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff};
-      if (uniform && !bond_coeffs.empty() &&
-          (c.g != bond_coeffs[0].g || c.cn != bond_coeffs[0].cn || c.cs != bond_coeffs[0].cs)) {
-        uniform = false;
-        bond_coeffs.resize(bonds.size() - 1, bond_coeffs[0]);
+  // every bond this proc computes, visited in list order
+  auto for_each_bond = [&](auto visit) {
+    for (int i = 0; i < nlocal; ++i)
+      for (int n = 0; n < fix_bonds->npartner[i]; ++n) {
+        const tagint jtag = fix_bonds->partner[i][n];
+        int j = atom->map(jtag);
+        // a partner that is not even a ghost here is too far away to touch
+        if (j < 0) continue;
+        j = domain->closest_image(i, j);
+        if (tag[i] < jtag || (!newton_pair && j >= nlocal)) visit(i, j);
       }
-      if (!uniform || bond_coeffs.empty()) bond_coeffs.push_back(c);
-    }
+  };
+  auto constants = [&](const granwave::BondIndex &b) {
+    const int itype = type[b.i], jtype = type[b.j];
+    const double meff = effective_mass(rmass[b.i], rmass[b.j]);
+    return granwave::BondConstants{hertz_stiffness(Y[itype][jtype], radius[b.i], radius[b.j]),
+                                   gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff};
+  };
 
-  bonds.shrink_to_fit();
-  bond_coeffs.shrink_to_fit();
+  // counted first and allocated once: no transient copies at the peak
+  // memory of a rebuild
+  size_t nbonds = 0;
+  for_each_bond([&](int, int) { ++nbonds; });
+  std::vector<granwave::BondIndex>().swap(bonds);
+  bonds.reserve(nbonds);
+  for_each_bond([&](int i, int j) { bonds.push_back({i, j}); });
+
+  // a monodisperse packing needs one set of constants, not one per bond
+  std::vector<granwave::BondConstants>().swap(bond_coeffs);
+  bool uniform = true;
+  const granwave::BondConstants first = nbonds ? constants(bonds[0]) : granwave::BondConstants{};
+  for (const auto &b : bonds) {
+    const granwave::BondConstants c = constants(b);
+    if (c.g != first.g || c.cn != first.cn || c.cs != first.cs) {
+      uniform = false;
+      break;
+    }
+  }
+  if (uniform) {
+    if (nbonds) bond_coeffs.assign(1, first);
+  } else {
+    bond_coeffs.reserve(nbonds);
+    for (const auto &b : bonds) bond_coeffs.push_back(constants(b));
+  }
   bonds_ncalls = neighbor->ncalls;
 }
 
