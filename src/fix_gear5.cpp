@@ -178,9 +178,9 @@ void FixGear5::initialise(int i)
 void FixGear5::initial_integrate(int /*vflag*/)
 {
   if (dimension == 2)
-    predict<2>();
+    pass<2, true>();
   else
-    predict<3>();
+    pass<3, true>();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -188,9 +188,9 @@ void FixGear5::initial_integrate(int /*vflag*/)
 void FixGear5::final_integrate()
 {
   if (dimension == 2)
-    correct<2>();
+    pass<2, false>();
   else
-    correct<3>();
+    pass<3, false>();
 }
 
 /* ----------------------------------------------------------------------
@@ -365,36 +365,37 @@ FixGear5::Sweep FixGear5::sweep() const
 }
 
 /* ----------------------------------------------------------------------
-   atoms created during the run (create_attribute) start at the predictor
+   one pass over the atoms, the predictor (PREDICT) or the corrector; atoms
+   created during the run (create_attribute) start at the predictor
 ------------------------------------------------------------------------- */
 
-template <int DIM> void FixGear5::predict()
+template <bool PREDICT> inline bool FixGear5::ready(const Sweep &s, int i)
 {
-  const Sweep s = sweep();
-  const int nlocal = atom->nlocal;
-  int i = 0;
-#if defined(GRANWAVE_AVX2)
-  if constexpr (DIM == 2)
-    if (avx2) i = predict_pairs(s);
-#endif
-  for (; i < nlocal; i++) {
-    if (!(s.mask[i] & s.gbit)) continue;
-    if (s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
-    predict_atoms<DIM, 1>(s, &i);
-  }
+  if (!(s.mask[i] & s.gbit)) return false;
+  if (PREDICT && s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
+  return true;
 }
 
-template <int DIM> void FixGear5::correct()
+template <int DIM, int P, bool PREDICT>
+__attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, const int *atom)
+{
+  if constexpr (PREDICT)
+    predict_atoms<DIM, P>(s, atom);
+  else
+    correct_atoms<DIM, P>(s, atom);
+}
+
+template <int DIM, bool PREDICT> void FixGear5::pass()
 {
   const Sweep s = sweep();
   const int nlocal = atom->nlocal;
   int i = 0;
 #if defined(GRANWAVE_AVX2)
   if constexpr (DIM == 2)
-    if (avx2) i = correct_pairs(s);
+    if (avx2) i = pass_pairs<PREDICT>(s);
 #endif
   for (; i < nlocal; i++)
-    if (s.mask[i] & s.gbit) correct_atoms<DIM, 1>(s, &i);
+    if (ready<PREDICT>(s, i)) step_atoms<DIM, 1, PREDICT>(s, &i);
 }
 
 #if defined(GRANWAVE_AVX2)
@@ -404,40 +405,19 @@ template <int DIM> void FixGear5::correct()
    calls to initialise() cannot touch (no reloads in the loop).
 ------------------------------------------------------------------------- */
 
-__attribute__((target("avx2"))) int FixGear5::predict_pairs(const Sweep &sweep)
+template <bool PREDICT> __attribute__((target("avx2"))) int FixGear5::pass_pairs(const Sweep &sweep)
 {
   const Sweep s = sweep;
   const int nlocal = atom->nlocal;
   int i = 0;
   for (; i + 1 < nlocal; i += 2) {
     const int two[2] = {i, i + 1};
-    bool in[2];
-    for (int p = 0; p < 2; p++) {
-      in[p] = s.mask[two[p]] & s.gbit;
-      if (in[p] && s.state[s.nrow * two[p] + FLAG] == 0.0) initialise(two[p]);
-    }
+    const bool in[2] = {ready<PREDICT>(s, i), ready<PREDICT>(s, i + 1)};
     if (in[0] && in[1])
-      predict_atoms<2, 2>(s, two);
+      step_atoms<2, 2, PREDICT>(s, two);
     else
       for (int p = 0; p < 2; p++)
-        if (in[p]) predict_atoms<2, 1>(s, two + p);
-  }
-  return i;
-}
-
-__attribute__((target("avx2"))) int FixGear5::correct_pairs(const Sweep &sweep)
-{
-  const Sweep s = sweep;
-  const int nlocal = atom->nlocal;
-  int i = 0;
-  for (; i + 1 < nlocal; i += 2) {
-    const int two[2] = {i, i + 1};
-    const bool in[2] = {(s.mask[i] & s.gbit) != 0, (s.mask[i + 1] & s.gbit) != 0};
-    if (in[0] && in[1])
-      correct_atoms<2, 2>(s, two);
-    else
-      for (int p = 0; p < 2; p++)
-        if (in[p]) correct_atoms<2, 1>(s, two + p);
+        if (in[p]) step_atoms<2, 1, PREDICT>(s, two + p);
   }
   return i;
 }

@@ -80,14 +80,16 @@ class FixGear5 : public Fix {
   // constants of one pass over the atoms, as locals (fix_gear5.cpp)
   struct Sweep;
   Sweep sweep() const;
-  template <int DIM> void predict();
-  template <int DIM> void correct();
+  // a pass over the atoms: the predictor (PREDICT) or the corrector
+  template <int DIM, bool PREDICT> void pass();
+  int avx2;    // 1 if the CPU has AVX2: 2d passes take atoms in pairs
+  template <bool PREDICT> int pass_pairs(const Sweep &);
+  // in the group, and initialised before the predictor
+  template <bool PREDICT> bool ready(const Sweep &, int i);
   // P atoms (1, or 2 in one AVX2 vector in 2d) starting at atom[0]
+  template <int DIM, int P, bool PREDICT> static void step_atoms(const Sweep &, const int *atom);
   template <int DIM, int P> static void predict_atoms(const Sweep &, const int *atom);
   template <int DIM, int P> static void correct_atoms(const Sweep &, const int *atom);
-  int avx2;    // 1 if the CPU has AVX2: 2d passes take atoms in pairs
-  int predict_pairs(const Sweep &);
-  int correct_pairs(const Sweep &);
   double inverse_mass(int i) const
   {
     return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
