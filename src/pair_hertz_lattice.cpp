@@ -583,7 +583,8 @@ double PairHertzLattice::single(int i, int j, int itype, int jtype, double rsq,
 
 double PairHertzLattice::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(bonds.capacity()) * sizeof(granwave::BondIndex) +
+  return Pair::memory_usage() +
+         static_cast<double>(bonds.capacity()) * sizeof(granwave::BondIndex) +
          static_cast<double>(bond_coeffs.capacity()) * sizeof(granwave::BondConstants);
 }
 
