@@ -285,58 +285,42 @@ struct FixGear5::Sweep {
   const double *rmass, *mass;
 };
 
-template <int DIM, int P>
-__attribute__((always_inline)) inline void FixGear5::predict_atoms(const Sweep &s, const int *atom)
+// one step of the predictor (PREDICT) or the corrector for P atoms: the
+// state is loaded, advanced by the Gear kernel and stored back
+template <int DIM, int P, bool PREDICT>
+__attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, const int *atom)
 {
   using K = Pack<DIM, P>;
   using T = typename K::T;
   constexpr int N = K::N;
   double *xr[P], *vr[P], *row[P];
-  for (int p = 0; p < P; p++) {
-    xr[p] = s.x + 3 * atom[p];
-    vr[p] = s.v + 3 * atom[p];
-    row[p] = s.state + s.nrow * atom[p];
-  }
-  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N];
-  K::load(x, xr, 0);
-  K::load(v, vr, 0);
-  K::load(a, row, 0);
-  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, HIGH + DIM * k);
-  free_components<DIM, P>(s.mask, s.held, atom, on);
-  for (int l = 0; l < N; l++) granwave::gear5_predict<N>(s.c, x[l], v[l], a[l], &h[0][l], on[l]);
-  K::store(xr, 0, x);
-  K::store(vr, 0, v);
-  K::store(row, 0, a);
-  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::store(row, HIGH + DIM * k, h[k]);
-}
-
-template <int DIM, int P>
-__attribute__((always_inline)) inline void FixGear5::correct_atoms(const Sweep &s, const int *atom)
-{
-  using K = Pack<DIM, P>;
-  using T = typename K::T;
-  constexpr int N = K::N;
-  double *xr[P], *vr[P], *row[P];
-  const double *fr[P];
+  const double *fr[P];    // corrector only: the force and f/m
   double fm[P];
   for (int p = 0; p < P; p++) {
     const int i = atom[p];
     xr[p] = s.x + 3 * i;
     vr[p] = s.v + 3 * i;
-    fr[p] = s.f + 3 * i;
     row[p] = s.state + s.nrow * i;
-    fm[p] = s.ftm2v * (s.rmass ? 1.0 / s.rmass[i] : 1.0 / s.mass[s.type[i]]);
+    if constexpr (!PREDICT) {
+      fr[p] = s.f + 3 * i;
+      fm[p] = s.ftm2v * (s.rmass ? 1.0 / s.rmass[i] : 1.0 / s.mass[s.type[i]]);
+    }
   }
   T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N], f[N], fmv[N];
   K::load(x, xr, 0);
   K::load(v, vr, 0);
   K::load(a, row, 0);
   for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, HIGH + DIM * k);
-  K::load(f, fr, 0);
+  if constexpr (!PREDICT) K::load(f, fr, 0);
   free_components<DIM, P>(s.mask, s.held, atom, on);
-  K::lanes([&](int p, int) { return fm[p]; }, fmv);
-  for (int l = 0; l < N; l++)
-    granwave::gear5_correct<N>(s.c, fmv[l] * f[l], x[l], v[l], a[l], &h[0][l], on[l]);
+  if constexpr (PREDICT) {
+    for (int l = 0; l < N; l++)
+      granwave::gear5_predict<N>(s.c, x[l], v[l], a[l], &h[0][l], on[l]);
+  } else {
+    K::lanes([&](int p, int) { return fm[p]; }, fmv);
+    for (int l = 0; l < N; l++)
+      granwave::gear5_correct<N>(s.c, fmv[l] * f[l], x[l], v[l], a[l], &h[0][l], on[l]);
+  }
   K::store(xr, 0, x);
   K::store(vr, 0, v);
   K::store(row, 0, a);
@@ -374,15 +358,6 @@ template <bool PREDICT> inline bool FixGear5::ready(const Sweep &s, int i)
   if (!(s.mask[i] & s.gbit)) return false;
   if (PREDICT && s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
   return true;
-}
-
-template <int DIM, int P, bool PREDICT>
-__attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, const int *atom)
-{
-  if constexpr (PREDICT)
-    predict_atoms<DIM, P>(s, atom);
-  else
-    correct_atoms<DIM, P>(s, atom);
 }
 
 template <int DIM, bool PREDICT> void FixGear5::pass()

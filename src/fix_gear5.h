@@ -88,8 +88,6 @@ class FixGear5 : public Fix {
   template <bool PREDICT> bool ready(const Sweep &, int i);
   // P atoms (1, or 2 in one AVX2 vector in 2d) starting at atom[0]
   template <int DIM, int P, bool PREDICT> static void step_atoms(const Sweep &, const int *atom);
-  template <int DIM, int P> static void predict_atoms(const Sweep &, const int *atom);
-  template <int DIM, int P> static void correct_atoms(const Sweep &, const int *atom);
   double inverse_mass(int i) const
   {
     return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
