@@ -30,13 +30,8 @@ template <class V, class F, std::size_t... K> inline V lanes_of(F value, std::in
   return V{value(static_cast<int>(K))...};
 }
 
-// Adds the forces of bonds [0, n) to f, n the largest multiple of L not
-// above nbonds, and returns n (the caller does the rest). x, v, f are the
-// atoms' rows of 3 (x, y of atom i at 3 i); coefficient k of bond n is
-// coeffs[n * stride] (stride 0: one entry for all bonds); with NEWTON_PAIR
-// false, ghosts (j >= nlocal) get no force. Bonds are summed into f in
-// list order, as a scalar loop would, so the forces are bitwise its forces.
-// (UNIFORM: stride 0, the constants are loop invariants)
+// hertz_bonds_2d (below) for one stride: with UNIFORM (stride 0) the
+// constants are loop invariants
 template <bool DAMP, bool NEWTON_PAIR, bool UNIFORM, class V>
 inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
                                const double *x, const double *v, const double *radius,
@@ -100,6 +95,12 @@ inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondCons
   return n;
 }
 
+// Adds the forces of bonds [0, n) to f, n the largest multiple of L not
+// above nbonds, and returns n (the caller does the rest). x, v, f are the
+// atoms' rows of 3 (x, y of atom i at 3 i); coefficient k of bond n is
+// coeffs[n * stride] (stride 0: one entry for all bonds); with NEWTON_PAIR
+// false, ghosts (j >= nlocal) get no force. Bonds are summed into f in
+// list order, as a scalar loop would, so the forces are bitwise its forces.
 template <bool DAMP, bool NEWTON_PAIR, class V>
 inline int hertz_bonds_2d(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
                           int stride, const double *x, const double *v, const double *radius,
