@@ -10,6 +10,7 @@
 #include "fix_gear5.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_wall_drive.h"
@@ -30,7 +31,7 @@ using namespace FixConst;
 FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dimension(domain->dimension),
     nrow(HIGH + granwave::GEAR5_NHIGH * domain->dimension), c0(granwave::GEAR5_C0_3_20),
-    state(nullptr), avx2(0)
+    gravity(nullptr), gravity_unchecked(false), state(nullptr), avx2(0)
 {
 #if defined(GRANWAVE_AVX2)
   avx2 = granwave::use_avx2() ? 1 : 0;
@@ -73,6 +74,11 @@ FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
         c0 = granwave::GEAR5_C0_3_16;
       else
         error->all(FLERR, "Illegal fix gear5 c0 {}: use 3/20 or 3/16", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "gravity") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Illegal fix gear5 command: gravity needs the ID of a fix gravity");
+      id_gravity = arg[iarg + 1];
       iarg += 2;
     } else
       error->all(FLERR, "Illegal fix gear5 command: unknown keyword {}", arg[iarg]);
@@ -121,6 +127,52 @@ void FixGear5::init()
     }
     held_bits[d] = constrained_bits[d] | prescribed_bits[d];
   }
+
+  gravity = nullptr;
+  if (!id_gravity.empty()) {
+    const int ifix = modify->find_fix(id_gravity);
+    if (ifix < 0) error->all(FLERR, "Fix gear5 gravity fix {} does not exist", id_gravity);
+    gravity = modify->fix[ifix];
+    if (!utils::strmatch(gravity->style, "^gravity"))
+      error->all(FLERR, "Fix gear5 gravity fix {} is a fix {}, not a fix gravity", id_gravity,
+                 gravity->style);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   once per run, after the post_force of a step. fix gravity has no query
+   for its keyword disable, but its scalar -sum m g.x is computed only by
+   the force it applies and stays exactly 0 when it is disabled: the fix
+   used here must be disabled (else gravity counts twice), and a disabled
+   one that no fix gear5 uses acts on nothing.
+------------------------------------------------------------------------- */
+
+void FixGear5::check_gravity()
+{
+  gravity_unchecked = false;
+  for (int m = 0; m < modify->nfix; m++) {
+    Fix *fix = modify->fix[m];
+    if (!utils::strmatch(fix->style, "^gravity")) continue;
+    const bool applies = fix->compute_scalar() != 0.0;
+    if (fix == gravity && applies)
+      error->all(FLERR,
+                 "Fix gear5 gravity {}: fix {} applies its force itself, which would count "
+                 "gravity twice; define it with the keyword disable",
+                 id_gravity, id_gravity);
+    bool used = false;
+    for (int k = 0; k < modify->nfix && !used; k++) {
+      auto gear5 = dynamic_cast<FixGear5 *>(modify->fix[k]);
+      used = gear5 && gear5->gravity == fix;
+    }
+    int dim;
+    const auto gvec = static_cast<const double *>(fix->extract("gvec", dim));
+    const bool field = gvec && (gvec[0] != 0.0 || gvec[1] != 0.0 || gvec[2] != 0.0);
+    if (!applies && !used && field && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix gear5 {}: fix {} applies no force (keyword disable) and no fix "
+                     "gear5 adds its gravity (keyword gravity {})",
+                     id, fix->id, fix->id);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -142,6 +194,7 @@ void FixGear5::reset_dt()
 
 void FixGear5::setup(int /*vflag*/)
 {
+  gravity_unchecked = true;
   double **v = atom->v;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -161,16 +214,21 @@ void FixGear5::setup(int /*vflag*/)
 
 void FixGear5::initialise(int i)
 {
-  const double fm = force->ftm2v * inverse_mass(i);
+  const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  const double fm = force->ftm2v * (1.0 / m);
   const int *mask = atom->mask;
   double **f = atom->f;
+  int dim;
+  const double *g = gravity && (mask[i] & gravity->groupbit)
+      ? static_cast<const double *>(gravity->extract("gvec", dim))
+      : nullptr;
   double *row = state[i];
   for (int d = 0; d < 3; d++) {
     const bool moves = d < dimension && !(mask[i] & held_bits[d]);
-    row[d] = moves ? fm * f[i][d] : 0.0;
+    row[d] = moves ? fm * (g ? f[i][d] + m * g[d] : f[i][d]) : 0.0;
   }
   row[FLAG] = 1.0;
-  for (int m = HIGH; m < nrow; m++) row[m] = 0.0;
+  for (int k = HIGH; k < nrow; k++) row[k] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -178,19 +236,27 @@ void FixGear5::initialise(int i)
 void FixGear5::initial_integrate(int /*vflag*/)
 {
   if (dimension == 2)
-    pass<2, true>();
+    pass<2, PREDICT>();
   else
-    pass<3, true>();
+    pass<3, PREDICT>();
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::final_integrate()
 {
-  if (dimension == 2)
-    pass<2, false>();
-  else
-    pass<3, false>();
+  if (gravity_unchecked) check_gravity();
+  if (dimension == 2) {
+    if (gravity)
+      pass<2, CORRECT_GRAVITY>();
+    else
+      pass<2, CORRECT>();
+  } else {
+    if (gravity)
+      pass<3, CORRECT_GRAVITY>();
+    else
+      pass<3, CORRECT>();
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -283,11 +349,14 @@ struct FixGear5::Sweep {
   granwave::Gear5Coeffs c;
   double ftm2v;
   const double *rmass, *mass;
+  double g[3];    // CORRECT_GRAVITY: the acceleration of fix gravity, on group gravbit
+  int gravbit;
 };
 
-// one step of the predictor (PREDICT) or the corrector for P atoms: the
-// state is loaded, advanced by the Gear kernel and stored back
-template <int DIM, int P, bool PREDICT>
+// one step of the predictor or the corrector for P atoms: the state is
+// loaded, advanced by the Gear kernel and stored back. The weight m g is
+// added to f as fix gravity adds it, so a_new has the same bits.
+template <int DIM, int P, FixGear5::Stage S>
 __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, const int *atom)
 {
   using K = Pack<DIM, P>;
@@ -295,15 +364,16 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
   constexpr int N = K::N;
   double *xr[P], *vr[P], *row[P];
   const double *fr[P];    // corrector only: the force and f/m
-  double fm[P];
+  double fm[P], m[P];
   for (int p = 0; p < P; p++) {
     const int i = atom[p];
     xr[p] = s.x + 3 * i;
     vr[p] = s.v + 3 * i;
     row[p] = s.state + s.nrow * i;
-    if constexpr (!PREDICT) {
+    if constexpr (S != PREDICT) {
       fr[p] = s.f + 3 * i;
-      fm[p] = s.ftm2v * (s.rmass ? 1.0 / s.rmass[i] : 1.0 / s.mass[s.type[i]]);
+      m[p] = s.rmass ? s.rmass[i] : s.mass[s.type[i]];
+      fm[p] = s.ftm2v * (1.0 / m[p]);
     }
   }
   T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N], f[N], fmv[N];
@@ -311,9 +381,15 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
   K::load(v, vr, 0);
   K::load(a, row, 0);
   for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, HIGH + DIM * k);
-  if constexpr (!PREDICT) K::load(f, fr, 0);
+  if constexpr (S != PREDICT) K::load(f, fr, 0);
+  if constexpr (S == CORRECT_GRAVITY) {
+    T weight[N];
+    K::lanes([&](int p, int d) { return (s.mask[atom[p]] & s.gravbit) ? m[p] * s.g[d] : 0.0; },
+             weight);
+    for (int l = 0; l < N; l++) f[l] += weight[l];
+  }
   free_components<DIM, P>(s.mask, s.held, atom, on);
-  if constexpr (PREDICT) {
+  if constexpr (S == PREDICT) {
     for (int l = 0; l < N; l++)
       granwave::gear5_predict<N>(s.c, x[l], v[l], a[l], &h[0][l], on[l]);
   } else {
@@ -345,32 +421,40 @@ FixGear5::Sweep FixGear5::sweep() const
   s.ftm2v = force->ftm2v;
   s.rmass = atom->rmass;
   s.mass = atom->mass;
+  s.gravbit = 0;
+  for (int d = 0; d < 3; d++) s.g[d] = 0.0;
+  if (gravity) {
+    int dim;
+    const auto gvec = static_cast<const double *>(gravity->extract("gvec", dim));
+    for (int d = 0; d < 3; d++) s.g[d] = gvec[d];
+    s.gravbit = gravity->groupbit;
+  }
   return s;
 }
 
 /* ----------------------------------------------------------------------
-   one pass over the atoms, the predictor (PREDICT) or the corrector; atoms
+   one pass over the atoms, the predictor or the corrector; atoms
    created during the run (create_attribute) start at the predictor
 ------------------------------------------------------------------------- */
 
-template <bool PREDICT> inline bool FixGear5::ready(const Sweep &s, int i)
+template <FixGear5::Stage S> inline bool FixGear5::ready(const Sweep &s, int i)
 {
   if (!(s.mask[i] & s.gbit)) return false;
-  if (PREDICT && s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
+  if (S == PREDICT && s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
   return true;
 }
 
-template <int DIM, bool PREDICT> void FixGear5::pass()
+template <int DIM, FixGear5::Stage S> void FixGear5::pass()
 {
   const Sweep s = sweep();
   const int nlocal = atom->nlocal;
   int i = 0;
 #if defined(GRANWAVE_AVX2)
   if constexpr (DIM == 2)
-    if (avx2) i = pass_pairs<PREDICT>(s);
+    if (avx2) i = pass_pairs<S>(s);
 #endif
   for (; i < nlocal; i++)
-    if (ready<PREDICT>(s, i)) step_atoms<DIM, 1, PREDICT>(s, &i);
+    if (ready<S>(s, i)) step_atoms<DIM, 1, S>(s, &i);
 }
 
 #if defined(GRANWAVE_AVX2)
@@ -380,19 +464,20 @@ template <int DIM, bool PREDICT> void FixGear5::pass()
    calls to initialise() cannot touch (no reloads in the loop).
 ------------------------------------------------------------------------- */
 
-template <bool PREDICT> __attribute__((target("avx2"))) int FixGear5::pass_pairs(const Sweep &sweep)
+template <FixGear5::Stage S>
+__attribute__((target("avx2"))) int FixGear5::pass_pairs(const Sweep &sweep)
 {
   const Sweep s = sweep;
   const int nlocal = atom->nlocal;
   int i = 0;
   for (; i + 1 < nlocal; i += 2) {
     const int two[2] = {i, i + 1};
-    const bool in[2] = {ready<PREDICT>(s, i), ready<PREDICT>(s, i + 1)};
+    const bool in[2] = {ready<S>(s, i), ready<S>(s, i + 1)};
     if (in[0] && in[1])
-      step_atoms<2, 2, PREDICT>(s, two);
+      step_atoms<2, 2, S>(s, two);
     else
       for (int p = 0; p < 2; p++)
-        if (in[p]) step_atoms<2, 1, PREDICT>(s, two + p);
+        if (in[p]) step_atoms<2, 1, S>(s, two + p);
   }
   return i;
 }

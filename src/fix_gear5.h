@@ -6,9 +6,10 @@
 #ifndef LMP_FIX_GEAR5_H
 #define LMP_FIX_GEAR5_H
 
-#include "atom.h"
 #include "fix.h"
 #include "gear5_kernel.h"
+
+#include <string>
 
 namespace LAMMPS_NS {
 
@@ -69,6 +70,13 @@ class FixGear5 : public Fix {
   int prescribed_bits[3];     // OR of the group bits fix wall/drive moves in x, y, z
   int held_bits[3];           // not integrated: constrained or prescribed
 
+  // keyword gravity: the acceleration of a fix gravity (defined with its
+  // keyword disable) added in the corrector, for the atoms of its group
+  std::string id_gravity;
+  class Fix *gravity;
+  bool gravity_unchecked;    // the first corrector of a run checks the fixes gravity
+  void check_gravity();
+
   double **state;
 
   void initialise(int i);
@@ -80,18 +88,16 @@ class FixGear5 : public Fix {
   // constants of one pass over the atoms, as locals (fix_gear5.cpp)
   struct Sweep;
   Sweep sweep() const;
-  // a pass over the atoms: the predictor (PREDICT) or the corrector
-  template <int DIM, bool PREDICT> void pass();
+  // a pass over the atoms: the predictor, or the corrector with or without
+  // the gravity of fix gravity
+  enum Stage { PREDICT, CORRECT, CORRECT_GRAVITY };
+  template <int DIM, Stage S> void pass();
   int avx2;    // 1 if the CPU has AVX2: 2d passes take atoms in pairs
-  template <bool PREDICT> int pass_pairs(const Sweep &);
+  template <Stage S> int pass_pairs(const Sweep &);
   // in the group, and initialised before the predictor
-  template <bool PREDICT> bool ready(const Sweep &, int i);
+  template <Stage S> bool ready(const Sweep &, int i);
   // P atoms (1, or 2 in one AVX2 vector in 2d) starting at atom[0]
-  template <int DIM, int P, bool PREDICT> static void step_atoms(const Sweep &, const int *atom);
-  double inverse_mass(int i) const
-  {
-    return atom->rmass ? 1.0 / atom->rmass[i] : 1.0 / atom->mass[atom->type[i]];
-  }
+  template <int DIM, int P, Stage S> static void step_atoms(const Sweep &, const int *atom);
 };
 
 }    // namespace LAMMPS_NS

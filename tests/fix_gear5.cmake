@@ -20,6 +20,25 @@ granwave_error_test(fix_gear5_c0_missing gear5_bad.lmp "c0 needs a value" -var a
 granwave_error_test(fix_gear5_bad_c0 gear5_bad.lmp "c0 0.15: use 3/20 or 3/16" -var args "c0 0.15")
 granwave_error_test(fix_gear5_z_in_2d gear5_bad.lmp "cannot constrain z for a 2d simulation"
                     -var args "constrain bottom yz" -var dim 2)
+granwave_error_test(fix_gear5_gravity_missing gear5_bad.lmp "gravity needs the ID of a fix gravity"
+                    -var args gravity)
+granwave_error_test(fix_gear5_gravity_unknown gear5_bad.lmp "gravity fix nosuch does not exist"
+                    -var args "gravity nosuch")
+granwave_error_test(fix_gear5_gravity_not_gravity gear5_bad.lmp
+                    "gravity fix g is a fix gear5, not a fix gravity" -var args "gravity g")
+# a fix gravity that still applies its own force would count it twice
+granwave_error_test(fix_gear5_gravity_not_disabled gear5_bad.lmp
+                    "fix grav applies its force itself.*define it with the keyword disable"
+                    -var args "gravity grav" -var grav "vector 0 -1 0")
+# a disabled fix gravity that no fix gear5 applies: a warning, only then
+add_test(NAME fix_gear5_gravity_unused
+         COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_bad.lmp -log none)
+set_tests_properties(fix_gear5_gravity_unused PROPERTIES PASS_REGULAR_EXPRESSION
+  "WARNING: Fix gear5 g: fix grav applies no force \\(keyword disable\\) and no fix gear5 adds")
+add_test(NAME fix_gear5_gravity_used
+         COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_bad.lmp -log none
+                 -var args "gravity grav")
+set_tests_properties(fix_gear5_gravity_used PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING: Fix gear5|ERROR")
 # a restart of the former per-atom layout: an error, not garbage
 granwave_error_test(fix_gear5_old_layout_restart_2d gear5_old_restart.lmp
                     "restart record of 14 values is not the 2d layout" -var dim 2)

@@ -412,3 +412,79 @@ TEST(FixGear5Layout, RestartContinuesExactly)
     if (granwave_test::comm_rank() == 0) std::remove(file.c_str());
   }
 }
+
+namespace {
+
+// x, v and the per-atom row of fix gear5 after a deck, by tag
+std::vector<double> trajectory_end(const std::string &deck)
+{
+  LAMMPS *lmp = granwave_test::make_lammps();
+  granwave_test::commands(lmp, deck);
+  auto values = gather(lmp, "x");
+  const auto v = gather(lmp, "v");
+  const auto row = gather(lmp, gear5(lmp)->array_atom, gear5(lmp)->size_peratom_cols);
+  values.insert(values.end(), v.begin(), v.end());
+  values.insert(values.end(), row.begin(), row.end());
+  delete lmp;
+  return values;
+}
+
+// a deck that sets the group `heavy` and ends with "fix grav heavy gravity"
+// (arguments to follow) and "fix g ... gear5" (keywords to follow) lines
+void expect_gravity_keyword_is_fix_gravity(const std::string &scene, const std::string &gear5,
+                                           const std::string &run)
+{
+  const std::string gravity = "fix grav heavy gravity v_gm vector 1 -2 0.5";
+  const auto stock = trajectory_end(scene + gravity + "\n" + gear5 + "\n" + run);
+  const auto folded =
+      trajectory_end(scene + gravity + " disable\n" + gear5 + " gravity grav\n" + run);
+  const auto none = trajectory_end(scene + gravity + " disable\n" + gear5 + "\n" + run);
+  ASSERT_EQ(folded.size(), stock.size());
+  for (std::size_t n = 0; n < stock.size(); ++n) EXPECT_EQ(folded[n], stock[n]) << "value " << n;
+  EXPECT_NE(none, stock);    // the disabled fix alone applies nothing
+}
+
+}    // namespace
+
+// Keyword gravity: the weight of a disabled fix gravity, added in the
+// corrector, gives bitwise the trajectory of fix gravity adding it to f,
+// for a gravity group that is not gear5's, a magnitude that changes every
+// step (an equal-style variable) and per-type masses (2d and 3d).
+TEST(FixGear5Gravity, SameBitsAsFixGravity)
+{
+  for (int dim : {2, 3})
+    expect_gravity_keyword_is_fix_gravity(springs_deck(dim) +
+                                              "variable gm equal 0.5+1e-3*step\n"
+                                              "group heavy id 1 2 4\n",
+                                          "fix g all gear5 constrain bottom y constrain walls x", "run 300");
+}
+
+// The same with per-atom masses (rmass) on a settling 2d Hertz packing,
+// whose atoms the 2d pass takes two at a time.
+TEST(FixGear5Gravity, SameBitsOnAPacking)
+{
+  expect_gravity_keyword_is_fix_gravity(
+      "units si\n"
+      "dimension 2\n"
+      "boundary p f p\n"
+      "atom_style sphere\n"
+      "atom_modify map array sort 0 0\n"
+      "comm_modify vel yes\n"
+      "lattice hex 1e-3\n"
+      "region box block 0 6 -0.5 6 -0.5 0.5\n"
+      "create_box 1 box\n"
+      "region packing block 0 6 0 3 -0.5 0.5\n"
+      "create_atoms 1 region packing\n"
+      "set group all diameter 1e-3\n"
+      "set group all density 2500\n"
+      "displace_atoms all random 1e-6 1e-6 0 4711 units box\n"
+      "pair_style granular\n"
+      "pair_coeff * * hertz 1e9 1e4 damping mass_velocity tangential linear_nohistory 1.0 1e30\n"
+      "region low block INF INF INF 0.3e-3 INF INF units box\n"
+      "group bottom region low\n"
+      "region upper block INF INF 1.2e-3 INF INF INF units box\n"
+      "group heavy region upper\n"
+      "variable gm equal 9.81\n"
+      "timestep 1e-7\n",
+      "fix g all gear5 constrain bottom y", "run 1000");
+}
