@@ -30,8 +30,8 @@ using namespace FixConst;
 
 FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dimension(domain->dimension),
-    nrow(HIGH + granwave::GEAR5_NHIGH * domain->dimension), c0(granwave::GEAR5_C0_3_20),
-    gravity(nullptr), gravity_unchecked(false), state(nullptr), avx2(0)
+    nrow((1 + granwave::GEAR5_NHIGH) * domain->dimension), c0(granwave::GEAR5_C0_3_20),
+    gravity(nullptr), gravity_unchecked(false), state(nullptr), initialised(nullptr), avx2(0)
 {
 #if defined(GRANWAVE_AVX2)
   avx2 = granwave::use_avx2() ? 1 : 0;
@@ -44,7 +44,7 @@ FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
   // (atom-style variables, dump thresholds): the output is the whole row
   size_peratom_cols = nrow;
   peratom_freq = 1;
-  maxexchange = nrow;
+  maxexchange = nrow + 1;
 
   constrained_bits[0] = constrained_bits[1] = constrained_bits[2] = 0;
 
@@ -97,6 +97,7 @@ FixGear5::~FixGear5()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(state);
+  memory->destroy(initialised);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -201,7 +202,7 @@ void FixGear5::setup(int /*vflag*/)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (state[i][FLAG] == 0.0) initialise(i);
+    if (!initialised[i]) initialise(i);
     for (int d = 0; d < dimension; d++)
       if ((mask[i] & constrained_bits[d]) && !(mask[i] & prescribed_bits[d])) {
         v[i][d] = 0.0;
@@ -223,12 +224,12 @@ void FixGear5::initialise(int i)
       ? static_cast<const double *>(gravity->extract("gvec", dim))
       : nullptr;
   double *row = state[i];
-  for (int d = 0; d < 3; d++) {
-    const bool moves = d < dimension && !(mask[i] & held_bits[d]);
+  for (int d = 0; d < dimension; d++) {
+    const bool moves = !(mask[i] & held_bits[d]);
     row[d] = moves ? fm * (g ? f[i][d] + m * g[d] : f[i][d]) : 0.0;
   }
-  row[FLAG] = 1.0;
-  for (int k = HIGH; k < nrow; k++) row[k] = 0.0;
+  for (int k = dimension; k < nrow; k++) row[k] = 0.0;
+  initialised[i] = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -267,7 +268,7 @@ void FixGear5::final_integrate()
    so the same results. Each atom's state is copied to local variables and
    back, and the loop reads its constants from a local Sweep: the per-atom
    arrays might alias anything else as far as the compiler knows, which
-   would force a reload after every store. In a row, x''', x'''', x^(5)
+   would force a reload after every store. In a row, a, x''', x'''', x^(5)
    follow each other with DIM components each.
 ------------------------------------------------------------------------- */
 
@@ -343,6 +344,7 @@ struct FixGear5::Sweep {
   double *x, *v;
   const double *f;
   double *state;
+  const int *initialised;
   int nrow, gbit;
   const int *mask, *type;
   int held[3];
@@ -380,7 +382,7 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
   K::load(x, xr, 0);
   K::load(v, vr, 0);
   K::load(a, row, 0);
-  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, HIGH + DIM * k);
+  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, DIM * (k + 1));
   if constexpr (S != PREDICT) K::load(f, fr, 0);
   if constexpr (S == CORRECT_GRAVITY) {
     T weight[N];
@@ -400,7 +402,7 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
   K::store(xr, 0, x);
   K::store(vr, 0, v);
   K::store(row, 0, a);
-  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::store(row, HIGH + DIM * k, h[k]);
+  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::store(row, DIM * (k + 1), h[k]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -412,6 +414,7 @@ FixGear5::Sweep FixGear5::sweep() const
   s.v = atom->v[0];
   s.f = atom->f[0];
   s.state = state[0];
+  s.initialised = initialised;
   s.nrow = nrow;
   s.gbit = groupbit;
   s.mask = atom->mask;
@@ -440,7 +443,7 @@ FixGear5::Sweep FixGear5::sweep() const
 template <FixGear5::Stage S> inline bool FixGear5::ready(const Sweep &s, int i)
 {
   if (!(s.mask[i] & s.gbit)) return false;
-  if (S == PREDICT && s.state[s.nrow * i + FLAG] == 0.0) initialise(i);
+  if (S == PREDICT && !s.initialised[i]) initialise(i);
   return true;
 }
 
@@ -487,7 +490,7 @@ __attribute__((target("avx2"))) int FixGear5::pass_pairs(const Sweep &sweep)
 
 void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
 {
-  if (state[i][FLAG] == 0.0) initialise(i);
+  if (!initialised[i]) initialise(i);
   state[i][column(dim, 2)] = a;
   state[i][column(dim, 3)] = b;
   state[i][column(dim, 4)] = c;
@@ -498,7 +501,7 @@ void FixGear5::prescribe(int i, int dim, double a, double b, double c, double d)
 
 void FixGear5::reset_history()
 {
-  for (int i = 0; i < atom->nlocal; i++) state[i][FLAG] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) initialised[i] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -512,7 +515,7 @@ double FixGear5::derivative(int i, int dim, int order) const
 
 double FixGear5::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * nrow * sizeof(double);
+  return static_cast<double>(atom->nmax) * (nrow * sizeof(double) + sizeof(int));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -520,6 +523,7 @@ double FixGear5::memory_usage()
 void FixGear5::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, nrow, "gear5:state");
+  memory->grow(initialised, nmax, "gear5:initialised");
   array_atom = state;
 }
 
@@ -528,6 +532,7 @@ void FixGear5::grow_arrays(int nmax)
 void FixGear5::copy_arrays(int i, int j, int /*delflag*/)
 {
   memcpy(state[j], state[i], nrow * sizeof(double));
+  initialised[j] = initialised[i];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -535,6 +540,7 @@ void FixGear5::copy_arrays(int i, int j, int /*delflag*/)
 void FixGear5::set_arrays(int i)
 {
   memset(state[i], 0, nrow * sizeof(double));
+  initialised[i] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -542,7 +548,8 @@ void FixGear5::set_arrays(int i)
 int FixGear5::pack_exchange(int i, double *buf)
 {
   memcpy(buf, state[i], nrow * sizeof(double));
-  return nrow;
+  buf[nrow] = initialised[i];
+  return nrow + 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -550,19 +557,22 @@ int FixGear5::pack_exchange(int i, double *buf)
 int FixGear5::unpack_exchange(int nlocal, double *buf)
 {
   memcpy(state[nlocal], buf, nrow * sizeof(double));
-  return nrow;
+  initialised[nlocal] = static_cast<int>(buf[nrow]);
+  return nrow + 1;
 }
 
 /* ----------------------------------------------------------------------
    restart entry: its own length first, as every fix's entry in atom->extra,
-   then the layout version and the row
+   then the layout version, the flag and the row
 ------------------------------------------------------------------------- */
 
 int FixGear5::pack_restart(int i, double *buf)
 {
-  buf[0] = nrow + 2;
+  buf[0] = nrow + 3;
   buf[1] = RESTART_LAYOUT;
-  return 2 + pack_exchange(i, buf + 2);
+  buf[2] = initialised[i];
+  memcpy(buf + 3, state[i], nrow * sizeof(double));
+  return nrow + 3;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -574,25 +584,26 @@ void FixGear5::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   double *record = &extra[nlocal][m];
   const int length = static_cast<int>(record[0]);
-  if (length != nrow + 2 || record[1] != RESTART_LAYOUT)
+  if (length != nrow + 3 || record[1] != RESTART_LAYOUT)
     error->one(FLERR,
                "Fix gear5 restart record of {} values is not the {}d layout of this version "
                "({} values, layout {}): the restart file was written by another version of "
                "fix gear5",
-               length, dimension, nrow + 2, RESTART_LAYOUT);
-  unpack_exchange(nlocal, &record[2]);
+               length, dimension, nrow + 3, RESTART_LAYOUT);
+  initialised[nlocal] = static_cast<int>(record[2]);
+  memcpy(state[nlocal], &record[3], nrow * sizeof(double));
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::size_restart(int /*nlocal*/)
 {
-  return nrow + 2;
+  return nrow + 3;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGear5::maxsize_restart()
 {
-  return nrow + 2;
+  return nrow + 3;
 }

@@ -50,19 +50,17 @@ class FixGear5 : public Fix {
   double derivative(int i, int dim, int order) const;
 
  private:
-  // Per atom one row, also the per-atom output: a = x'' (x y z, z = 0 in
-  // 2d), the flag (0 = not yet initialised), then x''', x'''', x^(5) with
-  // `dimension` components each: 10 doubles in 2d, 13 in 3d. In 2d a_z and
-  // the flag keep every (x, y) pair 16-byte aligned in the 80-byte row.
-  static constexpr int FLAG = 3;
-  static constexpr int HIGH = 4;    // column of x'''_x
-  // A restart record is its length, this version of the layout, the row:
-  // the version makes it longer than the 14 values (length, a, x''' ..
-  // x^(5) as x y z each, flag) of the former layout in both dimensions.
-  static constexpr double RESTART_LAYOUT = 2.0;
+  // Per atom one row, also the per-atom output: a = x'', x''', x'''',
+  // x^(5) with `dimension` components each, 8 doubles in 2d (64 bytes, one
+  // cache line), 12 in 3d; and whether the atom is initialised.
+  // A restart record is its length, this version of the layout, the flag,
+  // the row: never the length of an earlier layout's record in the same
+  // dimension (layout 1: 14 values in 2d and 3d; layout 2, with a_z and
+  // the flag in the row: 12 in 2d, 15 in 3d).
+  static constexpr double RESTART_LAYOUT = 3.0;
 
   const int dimension;
-  const int nrow;    // HIGH + GEAR5_NHIGH * dimension
+  const int nrow;    // (1 + GEAR5_NHIGH) * dimension
 
   double c0;
   granwave::Gear5Coeffs coeffs;
@@ -78,13 +76,11 @@ class FixGear5 : public Fix {
   void check_gravity();
 
   double **state;
+  int *initialised;    // 0 until the atom's a = f/m is set
 
   void initialise(int i);
   // column of x^(order) of component dim in a row, order 2..5
-  int column(int dim, int order) const
-  {
-    return order == 2 ? dim : HIGH + (order - 3) * dimension + dim;
-  }
+  int column(int dim, int order) const { return (order - 2) * dimension + dim; }
   // constants of one pass over the atoms, as locals (fix_gear5.cpp)
   struct Sweep;
   Sweep sweep() const;

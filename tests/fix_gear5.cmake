@@ -39,8 +39,12 @@ add_test(NAME fix_gear5_gravity_used
          COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_bad.lmp -log none
                  -var args "gravity grav")
 set_tests_properties(fix_gear5_gravity_used PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING: Fix gear5|ERROR")
-# a restart of the former per-atom layout: an error, not garbage
+# restarts of earlier per-atom layouts: an error, not garbage
 granwave_error_test(fix_gear5_old_layout_restart_2d gear5_old_restart.lmp
                     "restart record of 14 values is not the 2d layout" -var dim 2)
 granwave_error_test(fix_gear5_old_layout_restart_3d gear5_old_restart.lmp
                     "restart record of 14 values is not the 3d layout" -var dim 3)
+granwave_error_test(fix_gear5_layout2_restart_2d gear5_old_restart.lmp
+                    "restart record of 12 values is not the 2d layout" -var layout 2 -var dim 2)
+granwave_error_test(fix_gear5_layout2_restart_3d gear5_old_restart.lmp
+                    "restart record of 15 values is not the 3d layout" -var layout 2 -var dim 3)

@@ -321,12 +321,12 @@ const std::string springs_gear5 = "fix g all gear5 constrain bottom y constrain 
 
 }    // namespace
 
-// The per-atom output is fix gear5's whole per-atom row: a_x a_y a_z, the
-// initialised flag, then x''', x'''', x^(5) with one value per dimension
-// each (10 columns in 2d, 13 in 3d). LAMMPS reads a per-atom array with a
-// stride of size_peratom_cols (f_ID[tag][col] in formulas, atom-style
-// variables): every entry read that way is the row's. memory_usage() is
-// the row per atom: 80 bytes in 2d.
+// The per-atom output is fix gear5's whole per-atom row: x'', x''', x'''',
+// x^(5) with one value per dimension each (8 columns in 2d, 12 in 3d).
+// LAMMPS reads a per-atom array with a stride of size_peratom_cols
+// (f_ID[tag][col] in formulas, atom-style variables): every entry read that
+// way is the row's. memory_usage() is the row and the initialised flag per
+// atom: 64 + 4 bytes in 2d.
 TEST(FixGear5Layout, PerAtomRowIsTheOutput)
 {
   for (int dim : {2, 3}) {
@@ -342,9 +342,10 @@ TEST(FixGear5Layout, PerAtomRowIsTheOutput)
           fix->prescribe(i, d, a, -v, -a, v);
         }
     granwave_test::commands(lmp, "run 300");
-    const int ncol = 4 + 3 * dim;
+    const int ncol = 4 * dim;
     EXPECT_EQ(fix->size_peratom_cols, ncol);
-    EXPECT_EQ(fix->memory_usage(), static_cast<double>(lmp->atom->nmax) * ncol * sizeof(double))
+    EXPECT_EQ(fix->memory_usage(),
+              static_cast<double>(lmp->atom->nmax) * (ncol * sizeof(double) + sizeof(int)))
         << dim << "d";
     const auto row = gather(lmp, fix->array_atom, ncol);
     const auto v = gather(lmp, "v");
@@ -354,10 +355,8 @@ TEST(FixGear5Layout, PerAtomRowIsTheOutput)
         EXPECT_EQ(lmp->input->variable->compute_equal(fmt::format("f_g[{}][{}]", t + 1, c + 1)),
                   r[c])
             << dim << "d tag " << t + 1 << " column " << c + 1;
-      EXPECT_EQ(r[3], 1.0);
-      if (dim == 2) EXPECT_EQ(r[2], 0.0);
       for (int d = 0; d < dim; ++d) {
-        const double a = r[d], h3 = r[4 + d], h4 = r[4 + dim + d], h5 = r[4 + 2 * dim + d];
+        const double a = r[d], h3 = r[dim + d], h4 = r[2 * dim + d], h5 = r[3 * dim + d];
         if (held[t][d]) {
           EXPECT_EQ(a, 0.0);
           EXPECT_EQ(h3, 0.0);
@@ -390,7 +389,7 @@ TEST(FixGear5Layout, RestartContinuesExactly)
   for (int dim : {2, 3}) {
     const std::string file =
         fmt::format("fix_gear5_{}d_np{}.restart", dim, granwave_test::comm_size());
-    const int ncol = 4 + 3 * dim;
+    const int ncol = 4 * dim;
     LAMMPS *lmp = granwave_test::make_lammps();
     granwave_test::commands(lmp, springs_deck(dim) + springs_gear5 + "run 200");
     const auto x_ref = gather(lmp, "x"), v_ref = gather(lmp, "v");
