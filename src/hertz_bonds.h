@@ -31,7 +31,7 @@ template <class V, class F, std::size_t... K> inline V lanes_of(F value, std::in
 }
 
 // hertz_bonds_2d (below) for one stride: with UNIFORM (stride 0) the
-// constants are loop invariants
+// constants and the radius sum are loop invariants
 template <bool DAMP, bool NEWTON_PAIR, bool UNIFORM, class V>
 inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondConstants *coeffs,
                                const double *x, const double *v, const double *radius,
@@ -47,6 +47,7 @@ inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondCons
   const V g0 = UNIFORM ? constants(0, &BondConstants::g) : V{};
   const V cn0 = UNIFORM ? constants(0, &BondConstants::cn) : V{};
   const V cs0 = UNIFORM ? constants(0, &BondConstants::cs) : V{};
+  const V rsum0 = V{} + (UNIFORM ? radius[bond[0].i] + radius[bond[0].j] : 0.0);
   auto row = [](const double *p) {
     double2 a;
     memcpy(&a, p, sizeof(a));
@@ -70,7 +71,8 @@ inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondCons
     if (!hertz_contact_2d_lanes<DAMP>(
             lanes_of<V>([&](int k) { return del[k][0]; }, lane),
             lanes_of<V>([&](int k) { return del[k][1]; }, lane),
-            lanes_of<V>([&](int k) { return radius[b[k].i] + radius[b[k].j]; }, lane),
+            UNIFORM ? rsum0
+                    : lanes_of<V>([&](int k) { return radius[b[k].i] + radius[b[k].j]; }, lane),
             UNIFORM ? g0 : constants(n, &BondConstants::g),
             UNIFORM ? cn0 : constants(n, &BondConstants::cn),
             UNIFORM ? cs0 : constants(n, &BondConstants::cs),
@@ -98,7 +100,8 @@ inline int hertz_bonds_2d_loop(const BondIndex *bond, int nbonds, const BondCons
 // Adds the forces of bonds [0, n) to f, n the largest multiple of L not
 // above nbonds, and returns n (the caller does the rest). x, v, f are the
 // atoms' rows of 3 (x, y of atom i at 3 i); coefficient k of bond n is
-// coeffs[n * stride] (stride 0: one entry for all bonds); with NEWTON_PAIR
+// coeffs[n * stride] (stride 0: one entry for all bonds, which then also
+// share the radius sum of the first bond); with NEWTON_PAIR
 // false, ghosts (j >= nlocal) get no force. Bonds are summed into f in
 // list order, as a scalar loop would, so the forces are bitwise its forces.
 template <bool DAMP, bool NEWTON_PAIR, class V>

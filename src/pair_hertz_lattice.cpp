@@ -347,13 +347,16 @@ void PairHertzLattice::build_bond_list()
   bonds.reserve(nbonds);
   for_each_bond([&](int i, int j) { bonds.push_back({i, j}); });
 
-  // a monodisperse packing needs one set of constants, not one per bond
+  // a monodisperse packing needs one set of constants, not one per bond,
+  // and the bond loop then takes one radius sum for all bonds too
   std::vector<granwave::BondConstants>().swap(bond_coeffs);
   bool uniform = true;
   const granwave::BondConstants first = nbonds ? constants(bonds[0]) : granwave::BondConstants{};
+  const double first_rsum = nbonds ? radius[bonds[0].i] + radius[bonds[0].j] : 0.0;
   for (const auto &b : bonds) {
     const granwave::BondConstants c = constants(b);
-    if (c.g != first.g || c.cn != first.cn || c.cs != first.cs) {
+    if (c.g != first.g || c.cn != first.cn || c.cs != first.cs ||
+        radius[b.i] + radius[b.j] != first_rsum) {
       uniform = false;
       break;
     }

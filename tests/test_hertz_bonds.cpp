@@ -14,7 +14,9 @@ namespace {
 
 // A jiggled triangular patch of 12 x 10 atoms, bonds to the right and up
 // (each atom's bonds consecutive, as pair hertz/lattice lists them), some
-// touching, some apart, the last atoms playing ghosts.
+// touching, some apart, the last atoms playing ghosts. Radii vary with
+// per-bond constants; one shared set of constants means equal radii too
+// (the packed loops then take the first bond's radius sum for all).
 struct Patch {
   std::vector<double> x, v, radius;
   std::vector<BondIndex> bonds;
@@ -34,7 +36,8 @@ struct Patch {
         x.push_back(0.0);
         for (int k = 0; k < 2; ++k) v.push_back(unit(rng));
         v.push_back(0.0);
-        radius.push_back(0.5 * D * (1.0 + 1e-3 * unit(rng)));
+        const double jiggle = 1e-3 * unit(rng);
+        radius.push_back(0.5 * D * (1.0 + (per_bond_coeffs ? jiggle : 0.0)));
       }
     nlocal = nx * (ny - 1);
     auto id = [&](int i, int j) { return j * nx + i; };
