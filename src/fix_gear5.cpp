@@ -275,6 +275,8 @@ void FixGear5::final_integrate()
 namespace {
 using granwave::double2;
 using granwave::double4;
+// lane masks of double4 comparisons, and integer lanes of the same width
+typedef long long int64x4 __attribute__((vector_size(4 * sizeof(long long))));
 
 // P atoms of DIM components as N values of type T per derivative
 template <int DIM, int P> struct Pack;
@@ -312,14 +314,17 @@ template <> struct Pack<2, 2> {
   static constexpr int N = 1;
   static void load(T *dst, const double *const *row, int col)
   {
+    // (concatenating halves, not building lanes one by one: one 16-byte
+    // load and one insert per atom pair instead of split 8-byte loads)
     double2 a, b;
     memcpy(&a, row[0] + col, sizeof(a));
     memcpy(&b, row[1] + col, sizeof(b));
-    dst[0] = T{a[0], a[1], b[0], b[1]};
+    dst[0] = __builtin_shufflevector(a, b, 0, 1, 2, 3);
   }
   static void store(double *const *row, int col, const T *src)
   {
-    const double2 a = {src[0][0], src[0][1]}, b = {src[0][2], src[0][3]};
+    const double2 a = __builtin_shufflevector(src[0], src[0], 0, 1);
+    const double2 b = __builtin_shufflevector(src[0], src[0], 2, 3);
     memcpy(row[0] + col, &a, sizeof(a));
     memcpy(row[1] + col, &b, sizeof(b));
   }
@@ -337,6 +342,37 @@ inline void free_components(const int *mask, const int *held, const int *atom,
                             typename Pack<DIM, P>::T *on)
 {
   Pack<DIM, P>::lanes([&](int p, int d) { return (mask[atom[p]] & held[d]) ? 0.0 : 1.0; }, on);
+}
+
+// the same for an atom pair in one AVX2 vector, as integer vector
+// operations (called only from the target("avx2") pass): the bits of 1.0
+// where no held bit is set
+template <>
+inline void free_components<2, 2>(const int *mask, const int *held, const int *atom, double4 *on)
+{
+  const int64x4 bits = {mask[atom[0]], mask[atom[0]], mask[atom[1]], mask[atom[1]]};
+  const int64x4 held_bits = {held[0], held[1], held[0], held[1]};
+  const int64x4 one = (int64x4) (double4{} + 1.0);
+  on[0] = (double4) (((bits & held_bits) == 0) & one);
+}
+
+// the weight m g of P atoms of mass m where they are in the group of
+// fix gravity (bit), else 0
+template <int DIM, int P>
+inline void weights(const int *mask, int bit, const int *atom, const double *m, const double *g,
+                    typename Pack<DIM, P>::T *weight)
+{
+  Pack<DIM, P>::lanes([&](int p, int d) { return (mask[atom[p]] & bit) ? m[p] * g[d] : 0.0; },
+                      weight);
+}
+
+template <>
+inline void weights<2, 2>(const int *mask, int bit, const int *atom, const double *m,
+                          const double *g, double4 *weight)
+{
+  const int64x4 bits = {mask[atom[0]], mask[atom[0]], mask[atom[1]], mask[atom[1]]};
+  const double4 mg = double4{m[0], m[0], m[1], m[1]} * double4{g[0], g[1], g[0], g[1]};
+  weight[0] = (double4) ((int64x4) mg & ((bits & bit) != 0));
 }
 }    // namespace
 
@@ -365,8 +401,8 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
   using T = typename K::T;
   constexpr int N = K::N;
   double *xr[P], *vr[P], *row[P];
-  const double *fr[P];    // corrector only: the force and f/m
-  double fm[P], m[P];
+  const double *fr[P];    // corrector only: the force and the mass
+  double m[P];
   for (int p = 0; p < P; p++) {
     const int i = atom[p];
     xr[p] = s.x + 3 * i;
@@ -375,19 +411,20 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
     if constexpr (S != PREDICT) {
       fr[p] = s.f + 3 * i;
       m[p] = s.rmass ? s.rmass[i] : s.mass[s.type[i]];
-      fm[p] = s.ftm2v * (1.0 / m[p]);
     }
   }
-  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N], f[N], fmv[N];
+  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N], f[N], mv[N];
   K::load(x, xr, 0);
   K::load(v, vr, 0);
   K::load(a, row, 0);
   for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, DIM * (k + 1));
-  if constexpr (S != PREDICT) K::load(f, fr, 0);
+  if constexpr (S != PREDICT) {
+    K::load(f, fr, 0);
+    K::lanes([&](int p, int) { return m[p]; }, mv);
+  }
   if constexpr (S == CORRECT_GRAVITY) {
     T weight[N];
-    K::lanes([&](int p, int d) { return (s.mask[atom[p]] & s.gravbit) ? m[p] * s.g[d] : 0.0; },
-             weight);
+    weights<DIM, P>(s.mask, s.gravbit, atom, m, s.g, weight);
     for (int l = 0; l < N; l++) f[l] += weight[l];
   }
   free_components<DIM, P>(s.mask, s.held, atom, on);
@@ -395,9 +432,10 @@ __attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, 
     for (int l = 0; l < N; l++)
       granwave::gear5_predict<N>(s.c, x[l], v[l], a[l], &h[0][l], on[l]);
   } else {
-    K::lanes([&](int p, int) { return fm[p]; }, fmv);
+    // one packed division serves the atoms of a vector
     for (int l = 0; l < N; l++)
-      granwave::gear5_correct<N>(s.c, fmv[l] * f[l], x[l], v[l], a[l], &h[0][l], on[l]);
+      granwave::gear5_correct<N>(s.c, (s.ftm2v * (1.0 / mv[l])) * f[l], x[l], v[l], a[l],
+                                 &h[0][l], on[l]);
   }
   K::store(xr, 0, x);
   K::store(vr, 0, v);

@@ -22,6 +22,8 @@
 #ifndef GRANWAVE_GEAR5_KERNEL_H
 #define GRANWAVE_GEAR5_KERNEL_H
 
+#include <cmath>
+
 namespace granwave {
 
 // Gear's c0 for the six-value method: 3/20 (default, see doc/fix_gear5.rst
@@ -83,11 +85,20 @@ inline void gear5_predict(const Gear5Coeffs &c, T &x, T &v, T &a, T *h, const T 
   h[S] += on * (c.dt * h[2 * S]);
 }
 
-// (in place, and T only by reference: no vector is passed by value, whose
-// calling convention would depend on the instruction set)
+// value = 0 where |value| < tiny, in place (T only by reference: no vector
+// is passed or returned by value, whose calling convention would depend on
+// the instruction set); a NaN is kept. For GCC vectors of doubles |value|
+// clears the sign bits (their comparisons give the integer vector type of
+// the same size).
+inline void gear5_flush(double &value, double tiny)
+{
+  value = std::fabs(value) < tiny ? 0.0 : value;
+}
 template <class T> inline void gear5_flush(T &value, double tiny)
 {
-  value = (value < tiny && value > -tiny) ? T{} : value;
+  using Bits = decltype(value < value);
+  const T magnitude = (T) ((Bits) value & ~(Bits) (-T{}));
+  value = magnitude < tiny ? T{} : value;
 }
 
 // Correction from the acceleration evaluated at the predicted state. With

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -201,4 +202,27 @@ TEST(Gear5Kernel, VectorAndHeldComponentsExact)
   EXPECT_EQ(x[1], held.x);
   EXPECT_EQ(v[1], held.v);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(d[k][1], held.d[k]);
+}
+
+// The flush of a vector (sign bits cleared, then one comparison) gives the
+// scalar flush (fabs) lane by lane: 0 below the limit, the value kept at and
+// above it, NaN and infinities kept, -0 becoming +0 as in the scalar code.
+TEST(Gear5Kernel, VectorFlushIsTheScalarFlush)
+{
+  typedef double double2 __attribute__((vector_size(2 * sizeof(double))));
+  const double tiny = 1e-250;
+  const double values[] = {0.0,         -0.0,       tiny,       -tiny,      0.5 * tiny,
+                           -0.5 * tiny, 4e-320,     -4e-320,    2.0 * tiny, -2.0 * tiny,
+                           1.0,         -1.0,       INFINITY,   -INFINITY,  NAN};
+  for (double value : values) {
+    double scalar = value;
+    granwave::gear5_flush(scalar, tiny);
+    double2 vector = {value, -value};
+    granwave::gear5_flush(vector, tiny);
+    double negated = -value;
+    granwave::gear5_flush(negated, tiny);
+    EXPECT_EQ(std::memcmp(&vector[0], &scalar, sizeof(double)), 0) << value;
+    EXPECT_EQ(std::memcmp(&vector[1], &negated, sizeof(double)), 0) << -value;
+    EXPECT_EQ(scalar == 0.0, std::fabs(value) < tiny) << value;
+  }
 }
