@@ -250,31 +250,38 @@ TEST_F(LammpsTest, FixGear5TwoDimensions)
   EXPECT_EQ(v[4], 0.0);
 }
 
+namespace {
+
+// a jiggled 2d hex packing of 1 mm spheres in SI units on stock Hertz
+// contacts, its bottom row in the group bottom (no gravity, no integrator)
+const std::string settling_packing =
+    "units si\n"
+    "dimension 2\n"
+    "boundary p f p\n"
+    "atom_style sphere\n"
+    "atom_modify map array sort 0 0\n"
+    "comm_modify vel yes\n"
+    "lattice hex 1e-3\n"
+    "region box block 0 6 -0.5 6 -0.5 0.5\n"
+    "create_box 1 box\n"
+    "region packing block 0 6 0 3 -0.5 0.5\n"
+    "create_atoms 1 region packing\n"
+    "set group all diameter 1e-3\n"
+    "set group all density 2500\n"
+    "displace_atoms all random 1e-6 1e-6 0 4711 units box\n"
+    "pair_style granular\n"
+    "pair_coeff * * hertz 1e9 1e4 damping mass_velocity tangential linear_nohistory 1.0 1e30\n"
+    "region low block INF INF INF 0.3e-3 INF INF units box\n"
+    "group bottom region low\n";
+
+}    // namespace
+
 // A packing settling under gravity in SI units with dt = 1e-7 s for 20000
 // steps: none of the stored derivatives (nor x, v) is ever subnormal, so
 // the arithmetic never takes the slow denormal path (DESIGN.md pitfall).
 TEST_F(LammpsTest, FixGear5NoSubnormalsInLongSiRun)
 {
-  run("units si\n"
-      "dimension 2\n"
-      "boundary p f p\n"
-      "atom_style sphere\n"
-      "atom_modify map array sort 0 0\n"
-      "comm_modify vel yes\n"
-      "lattice hex 1e-3\n"
-      "region box block 0 6 -0.5 6 -0.5 0.5\n"
-      "create_box 1 box\n"
-      "region packing block 0 6 0 3 -0.5 0.5\n"
-      "create_atoms 1 region packing\n"
-      "set group all diameter 1e-3\n"
-      "set group all density 2500\n"
-      "displace_atoms all random 1e-6 1e-6 0 4711 units box\n"
-      "pair_style granular\n"
-      "pair_coeff * * hertz 1e9 1e4 damping mass_velocity tangential linear_nohistory 1.0 1e30\n"
-      "variable ylow equal 0.3e-3\n"
-      "region low block INF INF INF ${ylow} INF INF units box\n"
-      "group bottom region low\n"
-      "fix grav all gravity 9.81 vector 0 -1 0\n"
+  run(settling_packing + "fix grav all gravity 9.81 vector 0 -1 0\n"
       "fix g all gear5 constrain bottom y\n"
       "timestep 1e-7\n"
       "run 20000");
@@ -463,24 +470,7 @@ TEST(FixGear5Gravity, SameBitsAsFixGravity)
 TEST(FixGear5Gravity, SameBitsOnAPacking)
 {
   expect_gravity_keyword_is_fix_gravity(
-      "units si\n"
-      "dimension 2\n"
-      "boundary p f p\n"
-      "atom_style sphere\n"
-      "atom_modify map array sort 0 0\n"
-      "comm_modify vel yes\n"
-      "lattice hex 1e-3\n"
-      "region box block 0 6 -0.5 6 -0.5 0.5\n"
-      "create_box 1 box\n"
-      "region packing block 0 6 0 3 -0.5 0.5\n"
-      "create_atoms 1 region packing\n"
-      "set group all diameter 1e-3\n"
-      "set group all density 2500\n"
-      "displace_atoms all random 1e-6 1e-6 0 4711 units box\n"
-      "pair_style granular\n"
-      "pair_coeff * * hertz 1e9 1e4 damping mass_velocity tangential linear_nohistory 1.0 1e30\n"
-      "region low block INF INF INF 0.3e-3 INF INF units box\n"
-      "group bottom region low\n"
+      settling_packing +
       "region upper block INF INF 1.2e-3 INF INF INF units box\n"
       "group heavy region upper\n"
       "variable gm equal 9.81\n"
