@@ -87,13 +87,11 @@ template <bool DAMP, class V>
 inline int hertz_contact_2d_lanes(V dx, V dy, V radsum, V g, V cn, V cs, V vx, V vy, V &fx,
                                   V &fy)
 {
-  constexpr int L = sizeof(V) / sizeof(double);
   const V r = sqrt_lanes(dx * dx + dy * dy);
   // r < radsum exactly when the scalar kernel finds a positive overlap
   const auto touch = r < radsum;
   using Mask = decltype(touch);
-  int bits = 0;
-  for (int k = 0; k < L; ++k) bits |= touch[k] ? 1 << k : 0;
+  const int bits = lane_bits(touch);
   if (!bits) return 0;
   // branch-free from here: which lanes touch is not predictable
   const V d = (V) ((Mask) (radsum - r) & touch);

@@ -33,6 +33,17 @@ inline double2 sqrt_lanes(double2 a)
 #endif
 }
 
+// bit k set where lane k of a comparison is true (its lanes are all ones
+// or all zeros)
+inline int lane_bits(const decltype(double2{} < double2{}) &mask)
+{
+#ifdef __SSE2__
+  return _mm_movemask_pd((__m128d) mask);
+#else
+  return (mask[0] ? 1 : 0) | (mask[1] ? 2 : 0);
+#endif
+}
+
 // (code with double4 arithmetic belongs in functions compiled for AVX2)
 typedef double double4 __attribute__((vector_size(4 * sizeof(double))));
 
@@ -40,6 +51,11 @@ typedef double double4 __attribute__((vector_size(4 * sizeof(double))));
 inline double4 sqrt_lanes(double4 a)
 {
   return _mm256_sqrt_pd(a);
+}
+
+inline int lane_bits(const decltype(double4{} < double4{}) &mask)
+{
+  return _mm256_movemask_pd((__m256d) mask);
 }
 #endif
 
