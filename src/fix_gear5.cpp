@@ -31,7 +31,8 @@ using namespace FixConst;
 FixGear5::FixGear5(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dimension(domain->dimension),
     nrow((1 + granwave::GEAR5_NHIGH) * domain->dimension), c0(granwave::GEAR5_C0_3_20),
-    gravity(nullptr), gravity_unchecked(false), state(nullptr), initialised(nullptr), avx2(0)
+    gravity(nullptr), gvec(nullptr), gravity_unchecked(false), state(nullptr),
+    initialised(nullptr), avx2(0)
 {
 #if defined(GRANWAVE_AVX2)
   avx2 = granwave::use_avx2() ? 1 : 0;
@@ -130,6 +131,7 @@ void FixGear5::init()
   }
 
   gravity = nullptr;
+  gvec = nullptr;
   if (!id_gravity.empty()) {
     const int ifix = modify->find_fix(id_gravity);
     if (ifix < 0) error->all(FLERR, "Fix gear5 gravity fix {} does not exist", id_gravity);
@@ -137,6 +139,8 @@ void FixGear5::init()
     if (!utils::strmatch(gravity->style, "^gravity"))
       error->all(FLERR, "Fix gear5 gravity fix {} is a fix {}, not a fix gravity", id_gravity,
                  gravity->style);
+    int dim;
+    gvec = static_cast<const double *>(gravity->extract("gvec", dim));
   }
 }
 
@@ -166,8 +170,8 @@ void FixGear5::check_gravity()
       used = gear5 && gear5->gravity == fix;
     }
     int dim;
-    const auto gvec = static_cast<const double *>(fix->extract("gvec", dim));
-    const bool field = gvec && (gvec[0] != 0.0 || gvec[1] != 0.0 || gvec[2] != 0.0);
+    const auto g = static_cast<const double *>(fix->extract("gvec", dim));
+    const bool field = g && (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0);
     if (!applies && !used && field && comm->me == 0)
       error->warning(FLERR,
                      "Fix gear5 {}: fix {} applies no force (keyword disable) and no fix "
@@ -219,10 +223,7 @@ void FixGear5::initialise(int i)
   const double fm = force->ftm2v * (1.0 / m);
   const int *mask = atom->mask;
   double **f = atom->f;
-  int dim;
-  const double *g = gravity && (mask[i] & gravity->groupbit)
-      ? static_cast<const double *>(gravity->extract("gvec", dim))
-      : nullptr;
+  const double *g = gravity && (mask[i] & gravity->groupbit) ? gvec : nullptr;
   double *row = state[i];
   for (int d = 0; d < dimension; d++) {
     const bool moves = !(mask[i] & held_bits[d]);
@@ -465,8 +466,6 @@ FixGear5::Sweep FixGear5::sweep() const
   s.gravbit = 0;
   for (int d = 0; d < 3; d++) s.g[d] = 0.0;
   if (gravity) {
-    int dim;
-    const auto gvec = static_cast<const double *>(gravity->extract("gvec", dim));
     for (int d = 0; d < 3; d++) s.g[d] = gvec[d];
     s.gravbit = gravity->groupbit;
   }

@@ -72,6 +72,7 @@ class FixGear5 : public Fix {
   // keyword disable) added in the corrector, for the atoms of its group
   std::string id_gravity;
   class Fix *gravity;
+  const double *gvec;    // its acceleration vector, updated by it every step
   bool gravity_unchecked;    // the first corrector of a run checks the gravity fixes
   void check_gravity();
 
