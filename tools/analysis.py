@@ -5,6 +5,8 @@ floats/arrays; figures.py draws them and report.py states them.
 Depth h of row k in a packing of nrows rows: (nrows - 1 - k) sqrt(3)/2 D,
 the height of the beads resting on it (the pressure grows linearly in h).
 """
+import re
+
 import numpy as np
 
 from granwave_io import lattice
@@ -119,10 +121,18 @@ def contact_stats(bonds, y_of_id, D):
                 overlap_upper=float(oh[~low[hor]].mean() / D))
 
 
+LOCKIN = ("ax_amp", "ax_phase", "ay_amp", "ay_phase", "ax_mean", "ay_mean")
+
+
 def lockin_maps(d, nx):
-    """Per-bead columns of in.drive's dump on the lattice grid [row, column]."""
+    """Per-bead columns of one of in.drive's window dumps on the lattice grid
+    [row, column]; the fix lockin columns f_ID[1..6] named as in LOCKIN."""
     idx = lattice(d["x"], d["y"], nx)
-    return {k: d[k][idx] for k in d}
+    out = {}
+    for k in d:
+        m = re.match(r"f_\w+\[([1-6])\]$", k)
+        out[LOCKIN[int(m.group(1)) - 1] if m else k] = d[k][idx]
+    return out
 
 
 def ipr(a):

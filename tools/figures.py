@@ -98,7 +98,7 @@ def amplitude_maps(out, name, title, g):
     """Figs. 6, 10: acceleration amplitude at the drive frequency, x and y."""
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
-    for ax, col, comp in zip(axes, ("f_lock[1]", "f_lock[3]"), "xy"):
+    for ax, col, comp in zip(axes, ("ax_amp", "ay_amp"), "xy"):
         a = g[col]
         pos = a[a > 0]
         _field(ax, fig, g, np.where(a > 0, a, np.nan), "|a_%s| (m/s^2)" % comp, "viridis",
@@ -114,7 +114,7 @@ def phase_maps(out, name, title, g):
     constraints (no amplitude) are blank."""
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
-    for ax, col, amp, comp in zip(axes, ("f_lock[2]", "f_lock[4]"), ("f_lock[1]", "f_lock[3]"),
+    for ax, col, amp, comp in zip(axes, ("ax_phase", "ay_phase"), ("ax_amp", "ay_amp"),
                                   "xy"):
         rel = np.angle(np.exp(1j * (g[col] - np.pi)))
         _field(ax, fig, g, np.where(g[amp] > 0, rel, np.nan), "phase of a_%s - wall's (rad)"
