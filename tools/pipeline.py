@@ -1,28 +1,40 @@
 """The runs behind the paper's figures: packings, equilibrations, pulses and
-drives of inputs/, as a task graph run with build/lmp_granwave, reusing
-every output already present in the output directory.
+drives of inputs/, as a task graph run with build/lmp_granwave.
+
+Every run is recorded in OUT/made.json with what it was made from (the
+binary's, its decks' and its inputs' hashes, its variables): an output is
+reused only if it was made from exactly that, so a changed binary, deck or
+parameter reruns what depends on it. A drive interrupted by a stop or a
+crash continues from its latest restart file (inputs/in.drive) when the
+pipeline runs again. While runs go on, a line every `interval` seconds
+shows k/N done, each running task's % and ETA (from its thermo) and an
+overall ETA.
 
 Sizes (see doc/paper.md for what each means and costs):
   test   32 x 16 pulses, 16 x 8 drive over 4 cycles (0.04 s)  - ctest
   quick  128 x 64 pulses, 32 x 16 drive over 20 cycles (0.2 s)
   full   256 x 256 pulses and drive over 256 cycles (2.56 s)  - the paper
 """
+import hashlib
 import json
 import os
+import re
 import subprocess
 import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
 G = 9.81
+# window: cycles of each lock-in window of the drive (inputs/in.drive)
 SIZES = {
-    "test": dict(NX=32, NY=16, DNX=16, DNY=8, duration=0.04),
-    "quick": dict(NX=128, NY=64, DNX=32, DNY=16, duration=0.2),
-    "full": dict(NX=256, NY=256, DNX=256, DNY=256, duration=2.56),
+    "test": dict(NX=32, NY=16, DNX=16, DNY=8, duration=0.04, window=1),
+    "quick": dict(NX=128, NY=64, DNX=32, DNY=16, duration=0.2, window=4),
+    "full": dict(NX=256, NY=256, DNX=256, DNY=256, duration=2.56, window=16),
 }
 GRAVITIES = (G, 4 * G)            # Fig. 3: overlaps under 4 g are 4^(2/3) = 2.5 times larger
 AMPLITUDES = (0.005, 0.01, 0.02, 0.04)   # Fig. 4, in D
 POLY_P = 0.01
+DT = 1e-6                         # inputs/in.params (pulses, drives); in.equilibrate: 2e-6
 
 
 def packing_name(disperse, nx, ny, g):
@@ -49,12 +61,18 @@ def scenes(size):
         half=pulse_name(packing_name("mono", nx, ny // 2, G), 0.01),
         drive_mono=drive_name(packing_name("mono", s["DNX"], s["DNY"], G)),
         drive_poly=drive_name(packing_name("poly", s["DNX"], s["DNY"], G)),
-        NX=nx, NY=ny, DNX=s["DNX"], DNY=s["DNY"], duration=s["duration"])
+        NX=nx, NY=ny, DNX=s["DNX"], DNY=s["DNY"], duration=s["duration"],
+        window=s["window"])
 
 
 class Task:
-    def __init__(self, name, deck, product, deps, **variables):
+    """One LAMMPS run. steps: its length in timesteps, or an upper bound
+    (pulses stop at the far wall, equilibrations once settled), for the ETA;
+    resume: the restart file it continues from after an interruption."""
+
+    def __init__(self, name, deck, product, deps, atoms, steps, resume=None, **variables):
         self.name, self.deck, self.product, self.deps = name, deck, product, deps
+        self.atoms, self.steps, self.resume = atoms, steps, resume
         self.variables = variables
 
 
@@ -67,83 +85,224 @@ def tasks(size):
         name = packing_name(disperse, nx, ny, g)
         if name not in out:
             out["pack_" + name] = Task("pack_" + name, "in.packing", name + ".pack", [],
-                                       NX=nx, NY=ny, disperse=disperse, P=POLY_P, g=g,
-                                       out=name + ".pack")
-            out[name] = Task(name, "in.equilibrate", name + ".eq", ["pack_" + name], g=g,
-                             out=name + ".eq", **{"in": name + ".pack"})
+                                       nx * ny, 0, NX=nx, NY=ny, disperse=disperse, P=POLY_P,
+                                       g=g, out=name + ".pack")
+            # in.equilibrate: tmax 0.2 s at dt 2e-6 s at most; typically a quarter
+            out[name] = Task(name, "in.equilibrate", name + ".eq", ["pack_" + name], nx * ny,
+                             25000, g=g, out=name + ".eq", **{"in": name + ".pack"})
         return name
 
     for disperse in ("mono", "poly"):
         pack = packing(disperse, s["DNX"], s["DNY"], G)
-        out[drive_name(pack)] = Task(drive_name(pack), "in.drive", drive_name(pack) + ".dump",
-                                     [pack], duration=s["duration"], out=drive_name(pack),
-                                     **{"in": pack + ".eq"})
+        name = drive_name(pack)
+        out[name] = Task(name, "in.drive", name + ".dump", [pack], s["DNX"] * s["DNY"],
+                         round(s["duration"] / DT), resume=name + ".restart",
+                         duration=s["duration"], window=s["window"], out=name,
+                         **{"in": pack + ".eq"})
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]
-    runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"], 4 * G, 0.01),
-             ("mono", s["NY"] // 2, G, 0.01)]
+    runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"] // 2, G, 0.01),
+             ("mono", s["NY"], 4 * G, 0.01)]
     for disperse, ny, g, A in runs:
         pack = packing(disperse, s["NX"], ny, g)
         name = pulse_name(pack, A)
         network = "yes" if A == 0.01 and g == G and ny == s["NY"] else "no"
-        out[name] = Task(name, "in.pulse", name + ".speed", [pack], A=A, g=g, out=name,
+        # the front crosses at about 30 m/s
+        out[name] = Task(name, "in.pulse", name + ".speed", [pack], s["NX"] * ny,
+                         round(s["NX"] * 1e-3 / 30 / DT), A=A, g=g, out=name,
                          network=network, **{"in": pack + ".eq"})
     return list(out.values())
 
 
+def file_hash(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def deck_files(inputs, deck):
+    """A deck and the decks it includes (include ${inputs}/in.NAME)."""
+    files, todo = [], [deck]
+    while todo:
+        d = todo.pop()
+        if d not in files:
+            files.append(d)
+            todo += re.findall(r"^\s*include\s+\$\{inputs\}/(\S+)",
+                               open(os.path.join(inputs, d)).read(), re.M)
+    return sorted(files)
+
+
+def progress(log):
+    """(% done, ETA in s) from the last thermo line of a run whose thermo has
+    v_pct and v_eta, or None."""
+    if not os.path.exists(log):
+        return None
+    columns, last = None, None
+    for line in open(log, errors="replace"):
+        words = line.split()
+        if words[:1] == ["Step"]:
+            columns, last = words, None
+        elif columns and len(words) == len(columns):
+            try:
+                last = [float(w) for w in words]
+            except ValueError:
+                columns = None
+    if not last or "v_pct" not in columns:
+        return None
+    eta = last[columns.index("v_eta")] if "v_eta" in columns else None
+    return last[columns.index("v_pct")], eta
+
+
+def _duration(s):
+    s = int(round(s))
+    return "%d:%02d:%02d" % (s // 3600, s // 60 % 60, s % 60)
+
+
 class Runner:
-    def __init__(self, root, outdir, np_=1, lmp=None):
-        self.root, self.outdir, self.np = root, outdir, np_
+    def __init__(self, root, outdir, np_=1, lmp=None, interval=60):
+        self.root, self.outdir, self.np, self.interval = root, outdir, np_, interval
+        self.inputs = os.path.join(root, "inputs")
         self.lmp = lmp or os.path.join(root, "build", "lmp_granwave")
-        self.timings_path = os.path.join(outdir, "timings.json")
-        self.timings = json.load(open(self.timings_path)) if os.path.exists(
-            self.timings_path) else {}
+        self.made_path = os.path.join(outdir, "made.json")
+        self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
         self.lock = threading.Lock()
+        self.binary = file_hash(self.lmp)
         os.makedirs(os.path.join(outdir, "logs"), exist_ok=True)
 
-    def command(self, task):
-        inputs = os.path.join(self.root, "inputs")
+    def made_from(self, task, stamps):
+        """What an output of task is made from; stamps: the stamps of its deps."""
+        decks = {d: file_hash(os.path.join(self.inputs, d))
+                 for d in deck_files(self.inputs, task.deck)}
+        return dict(binary=self.binary, decks=decks,
+                    variables={k: str(v) for k, v in sorted(task.variables.items())},
+                    deps={d: stamps[d] for d in sorted(task.deps)})
+
+    def stamps(self, todo):
+        """Every task's stamp: a hash of what it is made from, its deps' stamps included."""
+        out, byname = {}, {t.name: t for t in todo}
+
+        def stamp(name):
+            if name not in out:
+                t = byname[name]
+                for d in t.deps:
+                    stamp(d)
+                blob = json.dumps(self.made_from(t, out), sort_keys=True)
+                out[name] = hashlib.sha256(blob.encode()).hexdigest()[:16]
+            return out[name]
+        for t in todo:
+            stamp(t.name)
+        return out
+
+    def record(self, task, **entry):
+        with self.lock:
+            self.made[task.name] = dict(entry, stamp=self.stamp[task.name])
+            with open(self.made_path + ".part", "w") as f:
+                json.dump(self.made, f, indent=1, sort_keys=True)
+            os.replace(self.made_path + ".part", self.made_path)
+
+    def is_done(self, task):
+        m = self.made.get(task.name, {})
+        return (m.get("state") == "done" and m.get("stamp") == self.stamp[task.name]
+                and os.path.exists(os.path.join(self.outdir, task.product)))
+
+    def resumable(self, task):
+        m = self.made.get(task.name, {})
+        return (task.resume is not None and m.get("state") == "running"
+                and m.get("stamp") == self.stamp[task.name]
+                and os.path.exists(os.path.join(self.outdir, task.resume)))
+
+    def command(self, task, resume=False):
         cmd = []
         if self.np > 1:
             cmd = ["mpirun", "-np", str(self.np), "--oversubscribe"]
             if os.geteuid() == 0:
                 cmd.insert(1, "--allow-run-as-root")
-        cmd += [self.lmp, "-in", os.path.join(inputs, task.deck), "-nocite", "-screen", "none",
-                "-log", os.path.join("logs", task.name + ".log"),
-                "-var", "inputs", inputs, "-var", "engine", "granwave"]
-        for key, value in task.variables.items():
+        cmd += [self.lmp, "-in", os.path.join(self.inputs, task.deck), "-nocite",
+                "-screen", "none", "-log", self.log(task),
+                "-var", "inputs", self.inputs, "-var", "engine", "granwave"]
+        variables = dict(task.variables)
+        if resume:
+            variables.update({"in": task.resume, "resume": "yes"})
+        for key, value in variables.items():
             cmd += ["-var", key, str(value)]
         return cmd
 
+    def log(self, task):
+        return os.path.join(self.outdir, "logs", task.name + ".log")
+
     def run(self, task):
+        resume = self.resumable(task)
+        if resume:
+            # the log of the interrupted part stays beside the new one
+            os.replace(self.log(task), self.log(task) + ".%d" % int(time.time()))
         start = time.time()
-        proc = subprocess.run(self.command(task), cwd=self.outdir, capture_output=True,
+        wall0 = self.made.get(task.name, {}).get("wall", 0.0) if resume else 0.0
+        self.record(task, state="running", np=self.np, wall=wall0,
+                    made_from=self.made_from(task, self.stamp))
+        print("  start %s%s" % (task.name, " (resumed)" if resume else ""), flush=True)
+        proc = subprocess.run(self.command(task, resume), cwd=self.outdir, capture_output=True,
                               text=True)
-        wall = time.time() - start
+        wall = wall0 + time.time() - start
         if proc.returncode != 0 or not os.path.exists(os.path.join(self.outdir, task.product)):
-            log = os.path.join(self.outdir, "logs", task.name + ".log")
+            self.record(task, state="running", np=self.np, wall=round(wall, 2),
+                        made_from=self.made_from(task, self.stamp))
+            log = self.log(task)
             tail = open(log).read()[-3000:] if os.path.exists(log) else proc.stdout[-3000:]
             raise RuntimeError("%s failed (exit %d), see %s:\n%s"
                                % (task.name, proc.returncode, log, tail))
-        with self.lock:
-            self.timings[task.name] = dict(wall=round(wall, 2), np=self.np)
-            json.dump(self.timings, open(self.timings_path, "w"), indent=1, sort_keys=True)
-        print("  %-44s %8.1f s" % (task.name, wall), flush=True)
+        self.record(task, state="done", np=self.np, wall=round(wall, 2),
+                    made_from=self.made_from(task, self.stamp))
+        print("  done  %-44s %8.1f s" % (task.name, wall), flush=True)
+
+    def status(self, todo, done, running, rate):
+        """One line: k/N, the running tasks' % and ETA, the overall ETA (running
+        tasks from their thermo, waiting ones from atoms x steps at the rate of
+        the runs finished so far)."""
+        parts, left = [], 0.0
+        for t in running:
+            p = progress(self.log(t))
+            if p:
+                parts.append("%s %.0f%%%s" % (t.name, p[0],
+                                              "" if p[1] is None else " ETA " + _duration(p[1])))
+                left += p[1] if p[1] is not None else t.atoms * t.steps * (1 - p[0] / 100) * rate
+            else:
+                parts.append(t.name)
+                left += t.atoms * t.steps * rate
+        left += sum(t.atoms * t.steps * rate for t in todo
+                    if t.name not in done and t not in running)
+        return "[%d/%d] %s | overall ETA ~%s" % (len(done), len(todo), ", ".join(parts),
+                                                _duration(left / self.jobs))
 
     def run_all(self, todo, jobs):
-        """Run the tasks whose product is missing, at most jobs at a time, each
-        once its dependencies are done."""
-        done = {t.name for t in todo if os.path.exists(os.path.join(self.outdir, t.product))}
+        """Run the tasks not made from exactly today's inputs, at most jobs at a
+        time, each once its dependencies are done."""
+        self.jobs = jobs
+        self.stamp = self.stamps(todo)
+        done = {t.name for t in todo if self.is_done(t)}
         pending = [t for t in todo if t.name not in done]
-        print("%d runs to do, %d reused from %s" % (len(pending), len(done), self.outdir),
-              flush=True)
+        resumed = [t.name for t in pending if self.resumable(t)]
+        print("%d runs to do (%s), %d reused from %s"
+              % (len(pending), "%d resumed" % len(resumed), len(done), self.outdir), flush=True)
+        # seconds per atom-step for the ETA: 25 ns serial until runs have finished
+        rate, work, spent = 25e-9 / self.np, 0.0, 0.0
         with ThreadPoolExecutor(jobs) as pool:
             running = {}
+            last = time.time()
             while pending or running:
                 ready = [t for t in pending if all(d in done for d in t.deps)]
                 for t in ready[:jobs - len(running)]:
                     pending.remove(t)
                     running[pool.submit(self.run, t)] = t
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                finished, _ = wait(running, timeout=self.interval, return_when=FIRST_COMPLETED)
                 for f in finished:
-                    done.add(running.pop(f).name)
+                    t = running.pop(f)
                     f.result()
+                    done.add(t.name)
+                    if t.steps:
+                        work += t.atoms * t.steps
+                        spent += self.made[t.name]["wall"]
+                        rate = spent / work
+                if time.time() - last >= self.interval and (pending or running):
+                    print(self.status(todo, done, list(running.values()), rate), flush=True)
+                    last = time.time()

@@ -120,14 +120,14 @@ def drives(out, sc, res):
         g = an.lockin_maps(d, sc["DNX"])
         log = open(os.path.join(out, "logs", name + ".log")).read()
         cycles = int(float(re.findall(r"^drive: (\S+) whole cycles", log, re.M)[-1]))
-        loc = an.localisation(g["f_lock[1]"])
-        wall = g["f_lock[1]"][1:, 0]          # left column above the bottom corner
+        loc = an.localisation(g["ax_amp"])
+        wall = g["ax_amp"][1:, 0]          # left column above the bottom corner
         res["drive_" + key] = dict(
             cycles=cycles, time=step * timestep(out, name),
             wall_amplitude_error=float(np.max(np.abs(wall / ACCEL - 1))),
-            wall_phase_error=float(np.max(np.abs(np.abs(g["f_lock[2]"][1:, 0]) - np.pi))),
+            wall_phase_error=float(np.max(np.abs(np.abs(g["ax_phase"][1:, 0]) - np.pi))),
             ipr_x=loc["ipr"], ipr_x_smooth=loc["ipr_smooth"], half_fraction_x=loc["half_fraction"],
-            ipr_y=an.ipr(g["f_lock[3]"][1:, 1:-1]),
+            ipr_y=an.ipr(g["ay_amp"][1:, 1:-1]),
             max_displacement=float(g["c_disp[4]"].max()),
             **an.decline(loc["profile"], D))
         label = "%s, %d x %d, %d cycles of 100 Hz" % (title, sc["DNX"], sc["DNY"], cycles)
@@ -135,7 +135,7 @@ def drives(out, sc, res):
         figs.append(fg.phase_maps(out, fig_p, label, g))
         if key == "mono":
             figs.append(fg.displacement_velocity(out, g, step * timestep(out, name)))
-        declines.append((title, g["f_lock[1]"]))
+        declines.append((title, g["ax_amp"]))
     figs.append(fg.decline(out, declines, D))
     return figs
 
@@ -245,7 +245,7 @@ def write(out, size):
     sc = scenes(size)
     res = {}
     figs = pulses(out, sc, res) + drives(out, sc, res)
-    timings = json.load(open(os.path.join(out, "timings.json")))
+    timings = json.load(open(os.path.join(out, "made.json")))
     with open(os.path.join(out, "results.json"), "w") as f:
         json.dump(res, f, indent=1, default=float)
     with open(os.path.join(out, "report.md"), "w") as f:
