@@ -134,24 +134,26 @@ def deck_files(inputs, deck):
 
 
 def progress(log):
-    """(% done, ETA in s) from the last thermo line of a run whose thermo has
-    v_pct and v_eta, or None."""
+    """(% done, ETA in s or None) from the last thermo line of a run whose
+    thermo has v_pct (and v_eta), or None."""
     if not os.path.exists(log):
         return None
-    columns, last = None, None
+    columns, found = None, None
     for line in open(log, errors="replace"):
         words = line.split()
         if words[:1] == ["Step"]:
-            columns, last = words, None
+            columns = words
         elif columns and len(words) == len(columns):
             try:
-                last = [float(w) for w in words]
+                values = dict(zip(columns, map(float, words)))
             except ValueError:
                 columns = None
-    if not last or "v_pct" not in columns:
-        return None
-    eta = last[columns.index("v_eta")] if "v_eta" in columns else None
-    return last[columns.index("v_pct")], eta
+                continue
+            if "v_pct" in values:
+                found = (values["v_pct"], values.get("v_eta"))
+        else:
+            columns = None
+    return found
 
 
 def _duration(s):
@@ -237,21 +239,25 @@ class Runner:
             # the log of the interrupted part stays beside the new one
             os.replace(self.log(task), self.log(task) + ".%d" % int(time.time()))
         start = time.time()
-        wall0 = self.made.get(task.name, {}).get("wall", 0.0) if resume else 0.0
-        self.record(task, state="running", np=self.np, wall=wall0,
+        # a resumed run counts the time up to the restart file it continues
+        m = self.made.get(task.name, {})
+        if resume:
+            kept = os.path.getmtime(os.path.join(self.outdir, task.resume))
+            wall0 = m["wall"] + kept - m.get("started", kept)
+        else:
+            wall0 = 0.0
+        self.record(task, state="running", np=self.np, wall=wall0, started=start,
                     made_from=self.made_from(task, self.stamp))
         print("  start %s%s" % (task.name, " (resumed)" if resume else ""), flush=True)
         proc = subprocess.run(self.command(task, resume), cwd=self.outdir, capture_output=True,
                               text=True)
         wall = wall0 + time.time() - start
         if proc.returncode != 0 or not os.path.exists(os.path.join(self.outdir, task.product)):
-            self.record(task, state="running", np=self.np, wall=round(wall, 2),
-                        made_from=self.made_from(task, self.stamp))
             log = self.log(task)
             tail = open(log).read()[-3000:] if os.path.exists(log) else proc.stdout[-3000:]
             raise RuntimeError("%s failed (exit %d), see %s:\n%s"
                                % (task.name, proc.returncode, log, tail))
-        self.record(task, state="done", np=self.np, wall=round(wall, 2),
+        self.record(task, state="done", np=self.np, wall=round(wall, 2), started=start,
                     made_from=self.made_from(task, self.stamp))
         print("  done  %-44s %8.1f s" % (task.name, wall), flush=True)
 
