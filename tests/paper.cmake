@@ -3,3 +3,7 @@
 # fixes are checked (tests/check_paper.py).
 granwave_deck_check(paper_pipeline check_paper.py ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(paper_pipeline PROPERTIES TIMEOUT 300)
+# The measures of Sec. IV on synthetic maps with planted answers (no LAMMPS run).
+add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_drive_analysis.py
+         ${PROJECT_SOURCE_DIR}/tools)
+

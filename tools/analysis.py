@@ -1,15 +1,12 @@
-"""Numbers behind the paper's claims, from the outputs of inputs/in.pulse and
-inputs/in.drive (read with granwave_io). Every function returns plain
-floats/arrays; figures.py draws them and report.py states them.
+"""Numbers behind the paper's claims of Sec. III, from the outputs of
+inputs/in.pulse (read with granwave_io); tools/drive.py has those of Sec. IV
+(inputs/in.drive). Every function returns plain floats/arrays; figures.py
+draws them and report.py states them.
 
 Depth h of row k in a packing of nrows rows: (nrows - 1 - k) sqrt(3)/2 D,
 the height of the beads resting on it (the pressure grows linearly in h).
 """
-import re
-
 import numpy as np
-
-from granwave_io import lattice
 
 ROW = np.sqrt(3) / 2      # row spacing in units of D
 
@@ -119,51 +116,3 @@ def contact_stats(bonds, y_of_id, D):
                 inclined_open=float(np.mean(fd <= 0)),
                 overlap_lower=float(oh[low[hor]].mean() / D),
                 overlap_upper=float(oh[~low[hor]].mean() / D))
-
-
-LOCKIN = ("ax_amp", "ax_phase", "ay_amp", "ay_phase", "ax_mean", "ay_mean")
-
-
-def lockin_maps(d, nx):
-    """Per-bead columns of one of in.drive's window dumps on the lattice grid
-    [row, column]; the fix lockin columns f_ID[1..6] named as in LOCKIN."""
-    idx = lattice(d["x"], d["y"], nx)
-    out = {}
-    for k in d:
-        m = re.match(r"f_\w+\[([1-6])\]$", k)
-        out[LOCKIN[int(m.group(1)) - 1] if m else k] = d[k][idx]
-    return out
-
-
-def ipr(a):
-    """Inverse participation ratio N sum a^4 / (sum a^2)^2: 1 for a uniform
-    field, N when one bead carries everything."""
-    a2 = a.ravel() ** 2
-    return float(len(a2) * np.sum(a2 ** 2) / np.sum(a2) ** 2)
-
-
-def localisation(amp):
-    """Localisation of the acceleration amplitude grid amp[row, column]
-    (Fig. 9) over the interior beads (not the bottom row, not the walls):
-    IPR, IPR of the same beads' column-mean profile (the smooth decline with
-    distance alone), the fraction of beads that carry half of sum a^2, and
-    the column-mean profile (columns 1 .. NX-2)."""
-    a = amp[1:, 1:-1]
-    profile = a.mean(axis=0)
-    smooth = np.broadcast_to(profile, a.shape)
-    a2 = np.sort(a.ravel() ** 2)[::-1]
-    half = int(np.searchsorted(np.cumsum(a2), 0.5 * a2.sum())) + 1
-    return dict(ipr=ipr(a), ipr_smooth=ipr(smooth), half_fraction=half / len(a2),
-                profile=profile)
-
-
-def decline(profile, D):
-    """Amplitude decline with distance from the driven wall, from the
-    column-mean amplitude of columns 1 .. NX-2: decay length of an
-    exponential fit (in D) and the ratio far/near (last over first)."""
-    x = np.arange(1, len(profile) + 1, dtype=float)
-    ok = np.isfinite(profile) & (profile > 0)
-    b = np.polyfit(x[ok], np.log(profile[ok]), 1)[0]
-    good = profile[ok]
-    return dict(decay_length=float(-1 / b) if b < 0 else float("inf"),
-                far_near=float(good[-1] / good[0]))

@@ -13,6 +13,7 @@ overall ETA.
 Sizes (see doc/paper.md for what each means and costs):
   test   32 x 16 pulses, 16 x 8 drive over 4 cycles (0.04 s)  - ctest
   quick  128 x 64 pulses, 32 x 16 drive over 20 cycles (0.2 s)
+  medium 128 x 128 pulses and drive over 128 cycles (1.28 s)
   full   256 x 256 pulses and drive over 256 cycles (2.56 s)  - the paper
 """
 import hashlib
@@ -29,6 +30,7 @@ G = 9.81
 SIZES = {
     "test": dict(NX=32, NY=16, DNX=16, DNY=8, duration=0.04, window=1),
     "quick": dict(NX=128, NY=64, DNX=32, DNY=16, duration=0.2, window=4),
+    "medium": dict(NX=128, NY=128, DNX=128, DNY=128, duration=1.28, window=8),
     "full": dict(NX=256, NY=256, DNX=256, DNY=256, duration=2.56, window=16),
 }
 GRAVITIES = (G, 4 * G)            # Fig. 3: overlaps under 4 g are 4^(2/3) = 2.5 times larger

@@ -8,12 +8,14 @@ import re
 import numpy as np
 
 import analysis as an
+import drive as dr
 import figures as fg
 from granwave_io import read_dump, read_front, read_local, read_speed, read_timestep
 from pipeline import GRAVITIES, POLY_P, scenes
 
 D = 1e-3      # bead diameter (m), inputs/in.params
 ACCEL = 4.905  # drive acceleration amplitude (m/s^2), inputs/in.drive
+FREQ = 100     # drive frequency (Hz), inputs/in.drive
 
 
 def _by_id(d, key):
@@ -110,38 +112,232 @@ def pulses(out, sc, res):
     return figs
 
 
+WINDOWS = (("last", ".dump"), ("prev", ".prev.dump"), ("early", ".early.dump"))
+
+
+def drive_windows(out, name, nx):
+    """The lock-in grids of one drive's windows (inputs/in.drive), with the
+    time at each window's end."""
+    dt = timestep(out, name)
+    grids = {}
+    for key, suffix in WINDOWS:
+        step, d = read_dump(os.path.join(out, name + suffix))
+        grids[key] = dr.lockin_maps(d, nx)
+        grids[key]["time"] = step * dt
+    return grids
+
+
+def drive_numbers(w, D, freq):
+    """Every Sec. IV measure (tools/drive.py) of one drive's windows w."""
+    last, prev, early = w["last"], w["prev"], w["early"]
+    px, py, pe = dr.peaks(last["ax_amp"]), dr.peaks(last["ay_amp"]), dr.peaks(early["ax_amp"])
+    wall = last["ax_amp"][1:, 0]          # left column above the bottom corner
+    return dict(
+        time=last["time"], time_prev=prev["time"], time_early=early["time"],
+        wall_amplitude_error=float(np.max(np.abs(wall / ACCEL - 1))),
+        wall_phase_error=float(np.max(np.abs(np.abs(last["ax_phase"][1:, 0]) - np.pi))),
+        decline_x=dr.decline(px.pop("profile")), decline_y=dr.decline(py.pop("profile")),
+        peaks_x=px, peaks_y=py, peaks_x_early=dict(pe, profile=None),
+        peak_persistence=dr.peak_persistence(px["peaks"], pe["peaks"]),
+        standing_x=dr.map_similarity(prev, last, "ax"),
+        standing_y=dr.map_similarity(prev, last, "ay"),
+        jumps=dr.phase_jumps(last, D), jumps_early=dr.phase_jumps(early, D),
+        expansion=dr.expansion(last, D), faults=dr.faults(last, D),
+        velocity_phase=dr.velocity_phase(last, freq),
+        verticality=dr.verticality(last["ax_phase"]),
+        roughness=dr.phase_roughness(last["ax_phase"]),
+        max_displacement=float(last["c_disp[4]"].max()))
+
+
 def drives(out, sc, res):
-    figs, declines = [], []
+    figs, declines, grids = [], [], {}
     for key, fig_a, fig_p, title in (
             ("mono", "fig6_amplitude_mono.png", "fig7_phase_mono.png", "monodisperse"),
             ("poly", "fig10_amplitude_poly.png", "fig11_phase_poly.png", "polydisperse")):
         name = sc["drive_" + key]
-        step, d = read_dump(os.path.join(out, name + ".dump"))
-        g = an.lockin_maps(d, sc["DNX"])
+        w = drive_windows(out, name, sc["DNX"])
+        grids[key] = w["last"]
         log = open(os.path.join(out, "logs", name + ".log")).read()
         cycles = int(float(re.findall(r"^drive: (\S+) whole cycles", log, re.M)[-1]))
-        loc = an.localisation(g["ax_amp"])
-        wall = g["ax_amp"][1:, 0]          # left column above the bottom corner
-        res["drive_" + key] = dict(
-            cycles=cycles, time=step * timestep(out, name),
-            wall_amplitude_error=float(np.max(np.abs(wall / ACCEL - 1))),
-            wall_phase_error=float(np.max(np.abs(np.abs(g["ax_phase"][1:, 0]) - np.pi))),
-            ipr_x=loc["ipr"], ipr_x_smooth=loc["ipr_smooth"], half_fraction_x=loc["half_fraction"],
-            ipr_y=an.ipr(g["ay_amp"][1:, 1:-1]),
-            max_displacement=float(g["c_disp[4]"].max()),
-            **an.decline(loc["profile"], D))
-        label = "%s, %d x %d, %d cycles of 100 Hz" % (title, sc["DNX"], sc["DNY"], cycles)
-        figs.append(fg.amplitude_maps(out, fig_a, label, g))
-        figs.append(fg.phase_maps(out, fig_p, label, g))
+        res["drive_" + key] = dict(drive_numbers(w, D, FREQ), window_cycles=cycles)
+        label = "%s, %d x %d, cycles %d-%d of %d at 100 Hz" % (
+            title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * FREQ) - cycles,
+            round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ))
+        figs.append(fg.amplitude_maps(out, fig_a, label, w["last"]))
+        figs.append(fg.phase_maps(out, fig_p, label, w["last"]))
         if key == "mono":
-            figs.append(fg.displacement_velocity(out, g, step * timestep(out, name)))
-        declines.append((title, g["ax_amp"]))
+            figs.append(fg.displacement_velocity(out, w["last"], w["last"]["time"]))
+        declines.append((title, w["last"]["ax_amp"]))
+    res["drive_mono_vs_poly"] = dr.phase_similarity(grids["mono"]["ax_phase"],
+                                                    grids["poly"]["ax_phase"])
     figs.append(fg.decline(out, declines, D))
     return figs
 
 
 def _f(x, digits=3):
     return "%.*g" % (digits, x)
+
+
+AGREES, DISAGREES, UNDECIDED = "agrees", "disagrees", "not decidable"
+
+
+def _verdict(ok, yes, no):
+    """The verdict of a rule, with why: yes when it holds, no when not."""
+    return "**%s**: %s" % (AGREES, yes) if ok else "**%s**: %s" % (DISAGREES, no)
+
+
+def _line(ln, height):
+    """A sharp line as the paper describes them: at least a quarter of the box
+    height long, straight (spread across/along < 0.2), 60 +- 10 degrees."""
+    return (ln is not None and ln["length"] >= 0.25 * height and ln["spread"] < 0.2
+            and 50 <= abs(ln["angle"]) <= 70)
+
+
+def _line_text(ln, D):
+    if ln is None:
+        return "no line"
+    return ("longest line %s D long at %s deg to the horizontal (spread %s), centred at "
+            "x = %s D, y = %s D" % (_f(ln["length"] / D), _f(ln["angle"]), _f(ln["spread"], 2),
+                                    _f(ln["x"] / D), _f(ln["y"] / D)))
+
+
+def drive_rows(res, sc):
+    """The claims of Sec. IV, each with its measure (doc/paper.md) and a verdict."""
+    dm, dp, mp = res["drive_mono"], res["drive_poly"], res["drive_mono_vs_poly"]
+    width, height = (sc["DNX"] - 1) * D, (sc["DNY"] - 1) * np.sqrt(3) / 2 * D
+    rows = ["## Sec. IV: continuous drive (100 Hz, 0.5 g)", "",
+            "Maps of the lock-in window of the last %d cycles (t = %s - %s s); \"prev\" "
+            "is the window before it, \"early\" the one ending at t = %s s. Measures and "
+            "verdict rules: doc/paper.md." % (dm["window_cycles"], _f(dm["time_prev"], 4),
+                                               _f(dm["time"], 4), _f(dm["time_early"], 4)),
+            "", "| paper's claim | measured | verdict |", "|---|---|---|"]
+
+    def row(claim, measured, verdict):
+        rows.append("| %s | %s | %s |" % (claim, measured, verdict))
+
+    dx = (dm["decline_x"], dp["decline_x"])
+    def dec(d):
+        return "%s D, %s (quarters %s)" % (_f(d["decay_length"]), _f(d["far_near"], 2),
+                                           _f(d["far_near_quarter"], 2))
+    row("the amplitudes decline with the distance from the driven wall (Fig. 9)",
+        "column-mean amplitude: exponential decay length, far/near of the last and first "
+        "interior column (of the last and first quarter of the columns): x %s mono, %s poly; "
+        "y %s mono, %s poly" % (dec(dx[0]), dec(dx[1]), dec(dm["decline_y"]),
+                                dec(dp["decline_y"])),
+        _verdict(all(d["far_near"] < 0.5 for d in dx), "far/near of x below 0.5 in both",
+                 "far/near of x not below 0.5"))
+    for key, d in (("mono", dm), ("poly", dp)):
+        px, py = d["peaks_x"], d["peaks_y"]
+        strong = px["ipr_residual"] > 2 and px["n_peaks"] > 0
+        row("strong localisation of the amplitude peaks (%s)" % key,
+            "amplitude / smooth trend (row x column means): IPR x %s, y %s (random speckle: 2; "
+            "trend alone: 1); peaks above %g x trend: x %d, y %d%s; IPR of the raw x amplitude "
+            "%s, of its trend %s"
+            % (_f(px["ipr_residual"]), _f(py["ipr_residual"]), dr.PEAK, px["n_peaks"],
+               py["n_peaks"], "; largest x peaks at (row, column) " + ", ".join(
+                   "(%d, %d) %s x" % (p["row"], p["column"], _f(p["residual"], 2))
+                   for p in px["peaks"][:5]) if px["peaks"] else "", _f(px["ipr"]),
+               _f(px["ipr_smooth"])),
+            _verdict(strong, "residual IPR > 2 and %d peaks" % px["n_peaks"],
+                     "residual IPR %s 2, %d peaks" % (
+                         ">" if px["ipr_residual"] > 2 else "<=", px["n_peaks"])))
+    for key, d in (("mono", dm), ("poly", dp)):
+        pe, px = d["peaks_x_early"], d["peaks_x"]
+        persist = d["peak_persistence"]
+        row("the distribution and size of the peaks still change with time (%s)" % key,
+            "x peaks: %d at t = %s s, %d at t = %s s; residual IPR %s -> %s; %s of the late "
+            "peaks within 2 beads of an early one"
+            % (pe["n_peaks"], _f(d["time_early"], 4), px["n_peaks"], _f(d["time"], 4),
+               _f(pe["ipr_residual"]), _f(px["ipr_residual"]), _f(persist, 2)),
+            "**%s**: no peaks in the last window" % UNDECIDED if not px["n_peaks"] else
+            _verdict(persist < 0.5, "fewer than half of the peaks stayed",
+                     "at least half of the peaks stayed"))
+    for key, d in (("mono", dm), ("poly", dp)):
+        sx, sy = d["standing_x"], d["standing_y"]
+        ok = sx["amplitude_corr"] > 0.9 and sx["phase_cos"] > 0.9
+        row("a standing wave: the structure hardly changes after some time (%s)" % key,
+            "last against previous window: correlation of log amplitude x %s, y %s; mean cos "
+            "of the phase difference x %s, y %s"
+            % (_f(sx["amplitude_corr"]), _f(sy["amplitude_corr"]), _f(sx["phase_cos"]),
+               _f(sy["phase_cos"])),
+            _verdict(ok, "x correlation and phase cos both above 0.9",
+                     "x correlation or phase cos not above 0.9"))
+    j = dm["jumps"]
+    ln = j["line"]
+    ok = _line(ln, height) and ln["x"] > 0.5 * width
+    row("mono: a very sharp phase shift on the right side, extending downwards at 60 degrees "
+        "(Fig. 7)",
+        "x-phase jumps above pi/2 between neighbours: %d (%s of the pairs); %s"
+        % (j["n_jumps"], _f(j["fraction"], 2), _line_text(ln, D)),
+        _verdict(ok, "a straight 60-degree line in the right half",
+                 "no straight line of >= 1/4 of the height at 60 +- 10 degrees in the right half"))
+    je = dm["jumps_early"]
+    row("the sharp phase shifts in most cases disappeared after a while (mono)",
+        "x-phase jumps at t = %s s: %d, %s; at t = %s s: %d, %s"
+        % (_f(dm["time_early"], 4), je["n_jumps"], _line_text(je["line"], D), _f(dm["time"], 4),
+           j["n_jumps"], _line_text(ln, D)),
+        "**%s**: the paper says so of other parameters; one parameter set here" % UNDECIDED)
+    ex = dm["expansion"]
+    ok = ex["near"] > 0 > ex["far"]
+    row("mono: the packing expands in y near the driven wall and shrinks opposite it (Fig. 8)",
+        "mean y displacement of the columns, quarter next to the wall %s D, opposite quarter "
+        "%s D; %s of the columns rose; first sinking column %d"
+        % (_f(ex["near"], 2), _f(ex["far"], 2), _f(ex["rising"], 2), ex["first_sinking"]),
+        _verdict(ok, "near > 0 > far", "not near > 0 > far"))
+    fa = dm["faults"]
+    ok = _line(fa["line"], height)
+    row("mono: a fault line of vertical offsets between neighbours, typically at 60 degrees",
+        "y-displacement offsets of horizontal neighbours: largest %s D at (row, column) %s; "
+        "median %s D; %d pairs above 10 x the median, %s"
+        % (_f(fa["largest"][0]["offset"], 2), ", ".join(
+            "(%d, %d)" % (f["row"], f["column"]) for f in fa["largest"][:5]),
+           _f(fa["median"], 2), fa["n_strong"], _line_text(fa["line"], D)),
+        _verdict(ok, "a straight 60-degree line of >= 1/4 of the height",
+                 "no straight line of >= 1/4 of the height at 60 +- 10 degrees"))
+    vm, vp = dm["velocity_phase"], dp["velocity_phase"]
+    ok = vm["corr"] > 0.5 and vp["corr"] > 0.5
+    row("the velocity field is correlated with the x-phase field (mono and poly)",
+        "correlation of vx at the end with -A_x cos(phi_x)/omega: %s (mono), %s (poly); with "
+        "-cos(phi_x) alone: %s, %s" % (_f(vm["corr"]), _f(vp["corr"]), _f(vm["corr_cos"]),
+                                       _f(vp["corr_cos"])),
+        _verdict(ok, "both above 0.5", "not both above 0.5"))
+    vtm, vtp = dm["verticality"], dp["verticality"]
+    ok = vtm["vertical"] > vtm["horizontal"] and vtp["vertical"] > vtp["horizontal"]
+    uniform = min(vtm["horizontal"], vtp["horizontal"]) > 0.9
+    row("the x phase shows only vertical structures (no mirage: no bands bending upwards)",
+        "phase coherence along columns / along rows: %s / %s (mono), %s / %s (poly)"
+        % (_f(vtm["vertical"]), _f(vtm["horizontal"]), _f(vtp["vertical"]),
+           _f(vtp["horizontal"])),
+        "**%s**: the phase is nearly uniform (coherence along rows > 0.9)" % UNDECIDED
+        if uniform else _verdict(ok, "columns more coherent than rows in both",
+                                 "columns not more coherent than rows in both"))
+    ok = mp["column_phase_cos"] > 0.5
+    row("poly: the x phase keeps the vertical structure of the mono case",
+        "mono against poly x phase: mean cos of the difference per bead %s, of the column "
+        "means %s" % (_f(mp["phase_cos"]), _f(mp["column_phase_cos"])),
+        _verdict(ok, "column means agree (cos > 0.5)", "column means differ (cos <= 0.5)"))
+    ok = dp["roughness"] > dm["roughness"]
+    row("poly: fuzzier borders of the areas of the same phase",
+        "mean abs(x-phase difference) of neighbours: %s rad (poly), %s rad (mono)"
+        % (_f(dp["roughness"]), _f(dm["roughness"])),
+        _verdict(ok, "poly rougher", "poly not rougher"))
+    exp_, fp = dp["expansion"], dp["faults"]
+    ok = exp_["rising"] >= 0.95 and not _line(fp["line"], height)
+    row("poly: no apparent faults, because the whole system expands",
+        "%s of the columns rose (mean y displacement %s D near the wall, %s D opposite); "
+        "largest neighbour offset %s D (mono %s D); %s"
+        % (_f(exp_["rising"], 2), _f(exp_["near"], 2), _f(exp_["far"], 2),
+           _f(fp["largest"][0]["offset"], 2), _f(fa["largest"][0]["offset"], 2),
+           _line_text(fp["line"], D)),
+        _verdict(ok, ">= 95 % of the columns rose and no fault line",
+                 "fewer than 95 % of the columns rose or a fault line"))
+    row("driven wall: 0.5 g at 100 Hz",
+        "lock-in at the wall: max of abs(A/(0.5 g) - 1) = %s (mono), %s (poly); phase within "
+        "%s rad of pi" % (_f(dm["wall_amplitude_error"], 2), _f(dp["wall_amplitude_error"], 2),
+                          _f(max(dm["wall_phase_error"], dp["wall_phase_error"]), 2)),
+        _verdict(max(dm["wall_amplitude_error"], dp["wall_amplitude_error"]) < 1e-6,
+                 "the imposed drive, to round-off", "the wall is off the imposed drive"))
+    return rows + [""]
 
 
 def markdown(size, sc, res, figs, timings):
@@ -152,7 +348,6 @@ def markdown(size, sc, res, figs, timings):
     A = sorted(k for k in res if k.startswith("depth_A"))
     slopes = {k[7:]: res[k]["slope"] for k in A}
     others = [res[k]["slope"] for k in A if k != "depth_A0.005"]
-    dm, dp = res["drive_mono"], res["drive_poly"]
     lines = [
         "# granwave: S. Melin, PRE 49, 2353 (1994), `%s` run" % size, "",
         "Pulses on %d x %d packings (half height %d x %d), drives on %d x %d over %g s; "
@@ -216,22 +411,8 @@ def markdown(size, sc, res, figs, timings):
            _f(cm["force_d_halves"][0]), _f(cm["force_d_halves"][1])),
         "| polydisperse front a little faster | <v> poly / <v> mono = %s |"
         % _f(res["poly_vs_mono_speed"], 4),
-        "| drive: amplitudes decline with distance | column mean of the x amplitude: decay "
-        "length %s D, far/near %s (mono); %s D, %s (poly) |"
-        % (_f(dm["decay_length"]), _f(dm["far_near"]), _f(dp["decay_length"]),
-           _f(dp["far_near"])),
-        "| strongly localised amplitude peaks | IPR of the x amplitude (uniform field: 1): "
-        "mono %s, poly %s; IPR of the smooth decline alone (column means): %s, %s; half of sum a_x^2 "
-        "on %s / %s of the beads; IPR of the y amplitude: %s, %s |"
-        % (_f(dm["ipr_x"]), _f(dp["ipr_x"]), _f(dm["ipr_x_smooth"]), _f(dp["ipr_x_smooth"]),
-           _f(dm["half_fraction_x"], 2), _f(dp["half_fraction_x"], 2), _f(dm["ipr_y"]),
-           _f(dp["ipr_y"])),
-        "| driven wall: 0.5 g at 100 Hz | lock-in at the wall: max of abs(A/(0.5 g) - 1) = %s "
-        "(mono), %s (poly); phase within %s rad of pi |"
-        % (_f(dm["wall_amplitude_error"], 2), _f(dp["wall_amplitude_error"], 2),
-           _f(max(dm["wall_phase_error"], dp["wall_phase_error"]), 2)),
         "",
-    ]
+    ] + drive_rows(res, sc)
     for f in figs:
         lines += ["![%s](%s)" % (f[:-4], f), ""]
     lines += ["## Run times (wall clock, this machine)", "", "| run | s | ranks |", "|---|---|---|"]
@@ -241,13 +422,19 @@ def markdown(size, sc, res, figs, timings):
     return "\n".join(lines) + "\n"
 
 
+def write_json(path, res):
+    """res as JSON; numpy arrays as lists, numpy scalars as floats."""
+    with open(path, "w") as f:
+        json.dump(res, f, indent=1, default=lambda o: o.tolist() if hasattr(o, "tolist")
+                  else float(o))
+
+
 def write(out, size):
     sc = scenes(size)
     res = {}
     figs = pulses(out, sc, res) + drives(out, sc, res)
     timings = json.load(open(os.path.join(out, "made.json")))
-    with open(os.path.join(out, "results.json"), "w") as f:
-        json.dump(res, f, indent=1, default=float)
+    write_json(os.path.join(out, "results.json"), res)
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(markdown(size, sc, res, figs, timings))
     return res
