@@ -22,22 +22,26 @@ def _save(fig, out, name):
 def network(out, panels, window):
     """Fig. 1: bonds of the equilibrated packings, line width ~ normal force.
     panels: [(title, bonds, x_of_id, y_of_id)]; window (columns, rows) of D
-    from the lower-left corner."""
-    fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4.2))
+    from the lower-left corner, an excerpt in which single bonds can be seen
+    (each panel's widths scaled to its own largest force)."""
+    fig, axes = plt.subplots(1, len(panels), figsize=(8 * len(panels), 4.8))
     for ax, (title, bonds, xi, yi) in zip(axes, panels):
         i, j, f = bonds[:, 0].astype(int), bonds[:, 1].astype(int), bonds[:, 3]
         x0, y0 = xi[i].min(), yi[i].min()
-        sel = ((xi[i] - x0 < window[0] * 1e-3) & (yi[i] - y0 < window[1] * 1e-3) & (f > 0))
+        sel = ((xi[i] - x0 < window[0] * 1e-3)
+               & (yi[i] - y0 < window[1] * np.sqrt(3) / 2 * 1e-3) & (f > 0))
         seg = np.stack([np.stack([xi[i], yi[i]], 1), np.stack([xi[j], yi[j]], 1)], 1)[sel] * MM
-        width = 4.0 * f[sel] / f[sel].max()
+        fmax = f[sel].max()
+        width = 2.5 * f[sel] / fmax
         ax.add_collection(LineCollection(seg, linewidths=width, colors="k"))
         hor = ((bonds[:, 4] < 30) | (bonds[:, 4] > 150))[sel]
         ax.add_collection(LineCollection(seg[hor], linewidths=width[hor], colors="tab:red"))
         ax.set_xlim(x0 * MM - 0.5, x0 * MM + window[0] + 0.5)
         ax.set_ylim(y0 * MM - 0.5, y0 * MM + window[1] * np.sqrt(3) / 2 + 0.5)
         ax.set_aspect("equal")
-        ax.set_title("%s: bonds carrying force (red: horizontal),\nwidth ~ force, max %.3g N"
-                     % (title, f[sel].max()), fontsize=9)
+        ax.set_title("%s: bonds carrying force (red: horizontal), width ~ force\n"
+                     "(%d x %d beads from the lower-left corner; largest force %.3g N)"
+                     % (title, window[0], window[1], fmax), fontsize=9)
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
     return _save(fig, out, "fig1_network.png")

@@ -50,7 +50,7 @@ def pulses(out, sc, res):
         xi, yi = _by_id(d, "x"), _by_id(d, "y")
         res["contacts_" + key] = an.contact_stats(bonds, yi, D)
         panels.append((key + "disperse", bonds, xi, yi))
-    figs = [fg.network(out, panels, (min(sc["NX"], 40), min(sc["NY"], 24)))]
+    figs = [fg.network(out, panels, (min(sc["NX"], 40), min(sc["NY"], 20)))]
 
     # Fig. 2: kinetic energy shortly before the front reaches the far wall
     panels = []
