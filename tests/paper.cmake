@@ -7,3 +7,6 @@ set_tests_properties(paper_pipeline PROPERTIES TIMEOUT 300)
 add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_drive_analysis.py
          ${PROJECT_SOURCE_DIR}/tools)
 
+# Every polydisperse construction of in.packing builds, settles and freezes
+# the lattice's bonds, serial and np 2.
+granwave_deck_check(packing_constructions check_packings.py ${PROJECT_SOURCE_DIR}/inputs)

@@ -85,6 +85,16 @@ def speed_vs_time(steps, xf, dt, width, nwin=6):
     return np.array(tc), np.array(v), np.array(e), t[:end], m[:end]
 
 
+def front_roughness(xf, width, D, at=0.5):
+    """Spread of the front across rows: the standard deviation over rows of
+    the front position (in D) in the first frame in which the median front
+    has crossed `at` of the width (no well-defined front: a large spread)."""
+    x = xf[1:] - xf[1:].min()
+    m = np.median(x, axis=1)
+    k = int(np.argmax(m >= at * width))
+    return float(np.std(x[k]) / D)
+
+
 def kinetic_energy(d):
     return 0.5 * d["mass"] * (d["vx"] ** 2 + d["vy"] ** 2)
 

@@ -223,9 +223,8 @@ class Runner:
             if os.geteuid() == 0:
                 cmd.insert(1, "--allow-run-as-root")
         cmd += [self.lmp, "-in", os.path.join(self.inputs, task.deck), "-nocite",
-                "-screen", "none", "-log", self.log(task),
-                "-var", "inputs", self.inputs, "-var", "engine", "granwave"]
-        variables = dict(task.variables)
+                "-screen", "none", "-log", self.log(task), "-var", "inputs", self.inputs]
+        variables = dict(dict(engine="granwave"), **task.variables)
         if resume:
             variables.update({"in": task.resume, "resume": "yes"})
         for key, value in variables.items():
