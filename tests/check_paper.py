@@ -72,13 +72,22 @@ def check_records(out):
                .stamps(todo).items() if v != base[k]}
     assert changed == {"pack_poly_32x16_g9.81", "poly_32x16_g9.81",
                        "pulse_poly_32x16_g9.81_A0.01"}, changed
+    # inputs that change after the pipeline planned its runs stop the run
+    runner = pipeline.Runner(root, out, lmp=os.environ["GRANWAVE_LMP"])
+    runner.stamp = base
+    try:
+        runner.run(pack)
+        raise AssertionError("a run whose inputs changed after planning went ahead")
+    except RuntimeError as e:
+        assert "changed while tools/paper ran" in str(e), e
     pack.variables["P"] = pipeline.POLY_P
     copy = os.path.join(out, "lmp_copy")
     with open(os.environ["GRANWAVE_LMP"], "rb") as f, open(copy, "wb") as g:
         g.write(f.read() + b"\0")
     other = pipeline.Runner(root, out, lmp=copy).stamps(todo)
     assert all(other[k] != base[k] for k in base), "a changed binary must rerun everything"
-    print("records: a packing's P reruns its 3 dependants only; a changed binary reruns all")
+    print("records: a packing's P reruns its 3 dependants only; a changed binary reruns all; "
+          "inputs changed after planning stop the run")
 
 
 def check_resume(out):

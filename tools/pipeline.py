@@ -182,6 +182,10 @@ class Runner:
                     variables={k: str(v) for k, v in sorted(task.variables.items())},
                     deps={d: stamps[d] for d in sorted(task.deps)})
 
+    @staticmethod
+    def hash(made_from):
+        return hashlib.sha256(json.dumps(made_from, sort_keys=True).encode()).hexdigest()[:16]
+
     def stamps(self, todo):
         """Every task's stamp: a hash of what it is made from, its deps' stamps included."""
         out, byname = {}, {t.name: t for t in todo}
@@ -191,8 +195,7 @@ class Runner:
                 t = byname[name]
                 for d in t.deps:
                     stamp(d)
-                blob = json.dumps(self.made_from(t, out), sort_keys=True)
-                out[name] = hashlib.sha256(blob.encode()).hexdigest()[:16]
+                out[name] = self.hash(self.made_from(t, out))
             return out[name]
         for t in todo:
             stamp(t.name)
@@ -235,6 +238,10 @@ class Runner:
         return os.path.join(self.outdir, "logs", task.name + ".log")
 
     def run(self, task):
+        made_from = self.made_from(task, self.stamp)
+        if self.hash(made_from) != self.stamp[task.name]:
+            raise RuntimeError("%s: its binary or decks changed while tools/paper ran; run it "
+                               "again to remake what depends on them" % task.name)
         resume = self.resumable(task)
         if resume:
             # the log of the interrupted part stays beside the new one
@@ -248,7 +255,7 @@ class Runner:
         else:
             wall0 = 0.0
         self.record(task, state="running", np=self.np, wall=wall0, started=start,
-                    made_from=self.made_from(task, self.stamp))
+                    made_from=made_from)
         print("  start %s%s" % (task.name, " (resumed)" if resume else ""), flush=True)
         proc = subprocess.run(self.command(task, resume), cwd=self.outdir, capture_output=True,
                               text=True)
@@ -259,7 +266,7 @@ class Runner:
             raise RuntimeError("%s failed (exit %d), see %s:\n%s"
                                % (task.name, proc.returncode, log, tail))
         self.record(task, state="done", np=self.np, wall=round(wall, 2), started=start,
-                    made_from=self.made_from(task, self.stamp))
+                    made_from=made_from)
         print("  done  %-44s %8.1f s" % (task.name, wall), flush=True)
 
     def status(self, todo, done, running, rate):
