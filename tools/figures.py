@@ -13,8 +13,8 @@ import numpy as np                                 # noqa: E402
 MM = 1e3   # m -> mm on the axes
 
 
-def _save(fig, out, name):
-    fig.savefig(os.path.join(out, name), dpi=110, bbox_inches="tight")
+def _save(fig, out, name, dpi=110):
+    fig.savefig(os.path.join(out, name), dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     return name
 
@@ -44,7 +44,8 @@ def network(out, panels, window):
                      % (title, window[0], window[1], fmax), fontsize=9)
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
-    return _save(fig, out, "fig1_network.png")
+    # a 256-wide packing's excerpt has ~2400 lines: 100 dpi keeps it under 300 KB
+    return _save(fig, out, "fig1_network.png", dpi=100)
 
 
 def kemap(out, panels):

@@ -67,6 +67,10 @@ def pulses(out, sc, res):
     # Fig. 3: two gravities and the half-height box
     curves = []
     for g in GRAVITIES:
+        if g != GRAVITIES[0] and not os.path.exists(path(sc["gravity"][g], ".speed")):
+            # a stronger gravity's run that did not finish: the report says so
+            res.setdefault("not_run", []).append(sc["gravity"][g])
+            continue
         h, v, err = profile(sc["gravity"][g])
         res["depth_g%g" % g] = an.depth_profile(v, D)
         curves.append(("%dx%d, g = %g m/s^2" % (sc["NX"], sc["NY"], g), h, v, err))
@@ -342,7 +346,8 @@ def drive_rows(res, sc):
 
 def markdown(size, sc, res, figs, timings):
     g1, g4 = ("depth_g%g" % g for g in GRAVITIES)
-    r1, r4, rh = res[g1], res[g4], res["depth_half"]
+    r1, rh = res[g1], res["depth_half"]
+    r4 = res.get(g4)
     cm, cp = res["contacts_mono"], res["contacts_poly"]
     st = res["speed_time_mono_A0.01_D"]
     A = sorted(k for k in res if k.startswith("depth_A"))
@@ -370,11 +375,14 @@ def markdown(size, sc, res, figs, timings):
         % (_f(r1["exponent"]), _f(r1["exponent_err"], 2), _f(r1["exponent_lower_half"], 2),
            _f(r1["exponent_upper_half"], 2), _f(r1["ratio"], 4), _f(r1["ratio_continuum"])),
         "| depth dependence grows with gravity | g = %g: b = %s +- %s, dv/dh = %s +- %s "
-        "(m/s)/m, <v> = %s m/s; g = %g: b = %s +- %s, dv/dh = %s +- %s (m/s)/m, <v> = %s m/s |"
+        "(m/s)/m, <v> = %s m/s; g = %g: %s |"
         % (GRAVITIES[0], _f(r1["exponent"]), _f(r1["exponent_err"], 2), _f(r1["slope"]),
-           _f(r1["slope_err"], 2), _f(r1["mean"], 4), GRAVITIES[1], _f(r4["exponent"]),
-           _f(r4["exponent_err"], 2), _f(r4["slope"]), _f(r4["slope_err"], 2),
-           _f(r4["mean"], 4)),
+           _f(r1["slope_err"], 2), _f(r1["mean"], 4), GRAVITIES[1],
+           "b = %s +- %s, dv/dh = %s +- %s (m/s)/m, <v> = %s m/s"
+           % (_f(r4["exponent"]), _f(r4["exponent_err"], 2), _f(r4["slope"]),
+              _f(r4["slope_err"], 2), _f(r4["mean"], 4)) if r4 else
+           "**not measured**: %s has no output (its packing did not settle, see logs/)"
+           % sc["gravity"][GRAVITIES[1]]),
         "| the bottom boundary hardly changes the curve (half-height box) | half height: "
         "b = %s +- %s; v_half - v_full at the same depths: mean %s m/s, rms about the mean "
         "%s m/s (full box's range over those rows %s m/s) |"
@@ -390,7 +398,8 @@ def markdown(size, sc, res, figs, timings):
         % ", ".join("A = %s D: %s m/s (%s)" % (k[7:], _f(res[k]["mean"], 4),
                                               _f(res[k]["surface_row"], 4)) for k in A),
         "| sound propagates along the surface | surface row v / <v> = %s (g), %s (4 g) |"
-        % (_f(r1["surface_row"] / r1["mean"], 4), _f(r4["surface_row"] / r4["mean"], 4)),
+        % (_f(r1["surface_row"] / r1["mean"], 4),
+           _f(r4["surface_row"] / r4["mean"], 4) if r4 else "not measured"),
         "| the front slows down with time | A = 0.01 D: %s m/s in the first, %s m/s in the "
         "last window, %s %% less |" % (_f(st["first"], 4), _f(st["last"], 4),
                                        _f(100 * st["decrease"], 2)),
