@@ -239,7 +239,7 @@ class Runner:
 
     def run(self, task):
         made_from = self.made_from(task, self.stamp)
-        if self.hash(made_from) != self.stamp[task.name]:
+        if file_hash(self.lmp) != self.binary or self.hash(made_from) != self.stamp[task.name]:
             raise RuntimeError("%s: its binary or decks changed while tools/paper ran; run it "
                                "again to remake what depends on them" % task.name)
         resume = self.resumable(task)
