@@ -10,3 +10,9 @@ add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/chec
 # Every polydisperse construction of in.packing builds, settles and freezes
 # the lattice's bonds, serial and np 2.
 granwave_deck_check(packing_constructions check_packings.py ${PROJECT_SOURCE_DIR}/inputs)
+
+# Bad construction options of inputs/in.packing: an ERROR line and exit 1.
+granwave_error_cases(packing_bad ../../inputs/in.packing construction
+  "construction|lattice|construction must be sites, spaced or deposit, not lattice")
+granwave_error_test(packing_bad_spacing ../../inputs/in.packing
+  "spacing must be at least 1" -var construction spaced -var spacing 0.99)
