@@ -124,13 +124,16 @@ double FixFrontSpeed::compute_array(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   clock time, number of rows, then per row the passed flag and the sums
+   the arguments that define the fits (restart_args.h), the clock time,
+   the number of rows, then per row the passed flag and the sums
 ------------------------------------------------------------------------- */
 
 void FixFrontSpeed::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  std::vector<double> list = {clock.time(update->ntimestep), static_cast<double>(nrows)};
+  std::vector<double> list = restart_args().encode();
+  list.push_back(clock.time(update->ntimestep));
+  list.push_back(static_cast<double>(nrows));
   for (int r = 0; r < nrows; r++) {
     list.push_back(passed[r]);
     list.insert(list.end(), &sums[static_cast<size_t>(r) * granwave::LINE_NSUMS],
@@ -143,15 +146,32 @@ void FixFrontSpeed::write_restart(FILE *fp)
 
 void FixFrontSpeed::restart(char *buf)
 {
+  const auto args = restart_args();
   const double *list = reinterpret_cast<double *>(buf);
-  if (static_cast<int>(list[1]) != nrows)
+  const std::string why = args.mismatch(list);
+  if (!why.empty())
+    error->all(FLERR,
+               "Fix front/speed {}: {}; the stored fits belong to that definition: define it "
+               "as before to continue, or give the fix another ID to start fresh",
+               id, why);
+  int m = args.size();
+  if (static_cast<int>(list[m + 1]) != nrows)
     error->all(FLERR, "Fix front/speed {}: restart file has {} rows, compute {} has {}", id,
-               static_cast<int>(list[1]), id_front, nrows);
-  clock.start(list[0], update->ntimestep, update->dt);
-  int m = 2;
+               static_cast<int>(list[m + 1]), id_front, nrows);
+  clock.start(list[m], update->ntimestep, update->dt);
+  m += 2;
   for (int r = 0; r < nrows; r++) {
     passed[r] = static_cast<int>(list[m++]);
     for (int k = 0; k < granwave::LINE_NSUMS; k++)
       sums[static_cast<size_t>(r) * granwave::LINE_NSUMS + k] = list[m++];
   }
+}
+
+// N only thins the samples of the same front: not part of the definition
+granwave::RestartArgs FixFrontSpeed::restart_args() const
+{
+  return granwave::RestartArgs()
+      .text("front compute", "c_" + id_front)
+      .number("xwindow XLO", xlo)
+      .number("xwindow XHI", xhi);
 }

@@ -9,6 +9,7 @@
 
 #include "fix.h"
 #include "lsq_kernel.h"
+#include "restart_args.h"
 #include "step_clock.h"
 
 #include <string>
@@ -35,6 +36,8 @@ class FixFrontSpeed : public Fix {
   granwave::StepClock clock;        // t = 0 when the fix is defined
   std::vector<double> sums;         // per row granwave::LINE_NSUMS sums
   std::vector<int> passed;          // 1 once the row's front went beyond xhi
+
+  granwave::RestartArgs restart_args() const;
 };
 
 }    // namespace LAMMPS_NS

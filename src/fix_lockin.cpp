@@ -17,6 +17,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -240,25 +241,33 @@ double FixLockin::compute_vector(int n)
 void FixLockin::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[NGLOBAL];
-  int m = 0;
-  list[m++] = clock.time(update->ntimestep);
-  list[m++] = static_cast<double>(last_step);
-  list[m++] = static_cast<double>(cycle);
-  list[m++] = static_cast<double>(ncycles);
-  list[m++] = nsamples;
-  list[m++] = nsamples_partial;
-  for (int k = 0; k < NB * NB; k++) list[m++] = gram(k);
-  for (int k = 0; k < NB * NB; k++) list[m++] = gram_partial(k);
-  const int size = sizeof(list);
+  std::vector<double> list = restart_args().encode();
+  list.push_back(clock.time(update->ntimestep));
+  list.push_back(static_cast<double>(last_step));
+  list.push_back(static_cast<double>(cycle));
+  list.push_back(static_cast<double>(ncycles));
+  list.push_back(nsamples);
+  list.push_back(nsamples_partial);
+  for (int k = 0; k < NB * NB; k++) list.push_back(gram(k));
+  for (int k = 0; k < NB * NB; k++) list.push_back(gram_partial(k));
+  const int size = static_cast<int>(list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(list), 1, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
 }
 
+// sums of another frequency, window, group or source of accelerations
+// would be carried into this fit: stop instead
 void FixLockin::restart(char *buf)
 {
+  const auto args = restart_args();
   const double *list = reinterpret_cast<double *>(buf);
-  int m = 0;
+  const std::string why = args.mismatch(list);
+  if (!why.empty())
+    error->all(FLERR,
+               "Fix lockin {}: {}; the stored sums belong to that definition: define it as "
+               "before to continue, or give the fix another ID to start a fresh fit",
+               id, why);
+  int m = args.size();
   clock.start(list[m++], update->ntimestep, update->dt);
   last_step = static_cast<bigint>(list[m++]);
   cycle = static_cast<bigint>(list[m++]);
@@ -268,6 +277,15 @@ void FixLockin::restart(char *buf)
   for (int k = 0; k < NB * NB; k++) gram(k) = list[m++];
   for (int k = 0; k < NB * NB; k++) gram_partial(k) = list[m++];
   if (ncycles > 0) gram_inverse = gram.inverse();
+}
+
+granwave::RestartArgs FixLockin::restart_args() const
+{
+  return granwave::RestartArgs()
+      .choice("group", igroup, granwave::group_choices(group->names, group->ngroup))
+      .number("frequency", freq)
+      .number("start", tstart)
+      .text("accel", id_accel.empty() ? "" : "f_" + id_accel);
 }
 
 /* ---------------------------------------------------------------------- */

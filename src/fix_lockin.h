@@ -10,6 +10,7 @@
 
 #include "fix.h"
 #include "lsq_kernel.h"
+#include "restart_args.h"
 #include "step_clock.h"
 
 #include <string>
@@ -46,7 +47,6 @@ class FixLockin : public Fix {
   static constexpr int NB = granwave::LOCKIN_NBASIS;
   static constexpr int NSUMS = 4 * NB;
   static constexpr int NRESULT = 6;    // amp_x phase_x amp_y phase_y mean_x mean_y
-  static constexpr int NGLOBAL = 6 + 2 * NB * NB;    // doubles in the global restart record
 
   double freq, omega, tstart;
   std::string id_accel;            // fix whose per-atom array holds the accelerations
@@ -61,6 +61,7 @@ class FixLockin : public Fix {
   double **sums;
   double **result;
 
+  granwave::RestartArgs restart_args() const;
   void sample();
   void commit();
   void finish(int i);

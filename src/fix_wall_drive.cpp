@@ -9,6 +9,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_gear5.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -23,7 +24,7 @@ using granwave::DriveShape;
 /* ---------------------------------------------------------------------- */
 
 FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), omega(0.0), xorigin(nullptr), u_imposed(0.0), u_before_setup(0.0)
+    Fix(lmp, narg, arg), omega(0.0), freq(0.0), start(0.0), xorigin(nullptr), u_imposed(0.0), u_before_setup(0.0)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix wall/drive command: expected DIM step A or DIM sine A FREQ");
 
@@ -45,7 +46,7 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
     if (narg < 7) error->all(FLERR, "Illegal fix wall/drive command: sine needs A and FREQ");
     shape = DriveShape::SINE;
     amplitude = utils::numeric(FLERR, arg[5], false, lmp);
-    const double freq = utils::numeric(FLERR, arg[6], false, lmp);
+    freq = utils::numeric(FLERR, arg[6], false, lmp);
     if (freq <= 0.0) error->all(FLERR, "Fix wall/drive frequency must be > 0");
     omega = 2.0 * M_PI * freq;
     iarg = 7;
@@ -54,18 +55,17 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
   }
 
   // the drive's clock: t = 0 when the fix is defined, unless delayed by start
-  double t0 = 0.0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "start") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Illegal fix wall/drive command: start needs a value");
-      t0 = -utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      start = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else {
       error->all(FLERR, "Illegal fix wall/drive command: unknown keyword {}", arg[iarg]);
     }
   }
 
-  clock.start(t0, update->ntimestep, update->dt);
+  clock.start(-start, update->ntimestep, update->dt);
 
   // the drive's time and the per-atom origins are state: keep them in restarts
   restart_global = 1;
@@ -231,18 +231,40 @@ double FixWallDrive::compute_vector(int n)
 void FixWallDrive::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double list[1] = {drive_time()};
-    const int size = sizeof(list);
+    std::vector<double> list = restart_args().encode();
+    list.push_back(drive_time());
+    const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 1, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
   }
 }
 
+// the per-atom origins and the clock belong to the definition that wrote
+// them: origins of another group or dimension would move the atoms
 void FixWallDrive::restart(char *buf)
 {
-  clock.start(reinterpret_cast<double *>(buf)[0], update->ntimestep, update->dt);
+  const auto args = restart_args();
+  const double *list = reinterpret_cast<double *>(buf);
+  const std::string why = args.mismatch(list);
+  if (!why.empty())
+    error->all(FLERR,
+               "Fix wall/drive {}: {}; the stored drive belongs to that definition: define it "
+               "as before to continue, or give the fix another ID to start a fresh drive",
+               id, why);
+  clock.start(list[args.size()], update->ntimestep, update->dt);
   // the restarted atoms sit where the drive had put them
   u_imposed = granwave::drive_state(shape, amplitude, omega, drive_time()).d[0];
+}
+
+granwave::RestartArgs FixWallDrive::restart_args() const
+{
+  return granwave::RestartArgs()
+      .choice("group", igroup, granwave::group_choices(group->names, group->ngroup))
+      .choice("dimension", dim, {"x", "y", "z"})
+      .choice("shape", shape == granwave::DriveShape::SINE, {"step", "sine"})
+      .number("amplitude", amplitude)
+      .number("frequency", freq)
+      .number("start", start);
 }
 
 /* ---------------------------------------------------------------------- */

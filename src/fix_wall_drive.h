@@ -8,6 +8,7 @@
 #define LMP_FIX_WALL_DRIVE_H
 
 #include "fix.h"
+#include "restart_args.h"
 #include "step_clock.h"
 #include "wall_drive_kernel.h"
 
@@ -51,6 +52,7 @@ class FixWallDrive : public Fix {
   int dim;                        // driven component: 0, 1, 2
   granwave::DriveShape shape;
   double amplitude, omega;        // A and 2 pi f (omega unused for step)
+  double freq, start;             // as given (0 for step, 0 without start)
   granwave::StepClock clock;      // drive time t, 0 when the fix is defined
   double *xorigin;                // per-atom reference position x0 of component dim
   double u_imposed;               // displacement u last imposed on the atoms
@@ -59,6 +61,7 @@ class FixWallDrive : public Fix {
   std::vector<int> members;    // local indices of the group's atoms, until atoms move between
                                // procs or are sorted (at the next neighbor build)
 
+  granwave::RestartArgs restart_args() const;
   void find_members();
   double drive_time() const;
   void impose(double t, bool derivatives);
