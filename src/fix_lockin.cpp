@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -115,9 +116,53 @@ void FixLockin::init()
     if (accel_fix->peratom_freq != 1)
       error->all(FLERR, "Fix lockin: fix {} does not update its per-atom array every step",
                  id_accel);
-  } else if (!atom->rmass_flag && !atom->mass_setflag) {
-    error->all(FLERR, "Fix lockin needs atom masses for a = f/m");
+  } else {
+    accel_fix = default_accel();
+    if (!accel_fix && !atom->rmass_flag && !atom->mass_setflag)
+      error->all(FLERR, "Fix lockin needs atom masses for a = f/m");
   }
+}
+
+/* ----------------------------------------------------------------------
+   without accel: f/m is not the acceleration of an atom that fix gear5
+   holds, or of one a drive prescribes, and lacks the weight gear5 adds
+   itself; so fix gear5's accelerations when it integrates, and no
+   lock-in of driven atoms from f/m
+------------------------------------------------------------------------- */
+
+Fix *FixLockin::default_accel()
+{
+  std::vector<Fix *> gears;
+  for (int m = 0; m < modify->nfix; m++)
+    if (strcmp(modify->fix[m]->style, "gear5") == 0) gears.push_back(modify->fix[m]);
+  if (gears.size() > 1)
+    error->all(FLERR,
+               "Fix lockin {}: {} fixes gear5 integrate; name the one that integrates its atoms "
+               "with accel f_ID",
+               id, gears.size());
+  if (gears.size() == 1) {
+    if (comm->me == 0 && id_accel_logged != gears[0]->id)
+      utils::logmesg(lmp, "Fix lockin {}: accelerations from fix gear5 {} (accel f_{})\n", id,
+                     gears[0]->id, gears[0]->id);
+    id_accel_logged = gears[0]->id;
+    return gears[0];
+  }
+  const int *mask = atom->mask;
+  for (int m = 0; m < modify->nfix; m++) {
+    const Fix *drive = modify->fix[m];
+    if (strcmp(drive->style, "wall/drive") != 0) continue;
+    bigint n = 0, nall = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && (mask[i] & drive->groupbit)) n++;
+    MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (nall > 0)
+      error->all(FLERR,
+                 "Fix lockin {}: {} of its atoms are driven by fix wall/drive {}, and f/m is not "
+                 "their acceleration; integrate with fix gear5 (whose accelerations fix lockin "
+                 "then takes) or leave the driven atoms out of group {}",
+                 id, nall, drive->id, group->names[igroup]);
+  }
+  return nullptr;
 }
 
 void FixLockin::reset_dt()

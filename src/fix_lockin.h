@@ -51,6 +51,7 @@ class FixLockin : public Fix {
   double freq, omega, tstart;
   std::string id_accel;            // fix whose per-atom array holds the accelerations
   class Fix *accel_fix;
+  std::string id_accel_logged;     // the fix gear5 taken without accel, said once
   granwave::StepClock clock;       // t = 0 when the fix is defined
   bigint last_step;                // last sampled step, -1 if none
   bigint cycle;                    // index of the current cycle, -1 before the first
@@ -62,6 +63,7 @@ class FixLockin : public Fix {
   double **result;
 
   granwave::RestartArgs restart_args() const;
+  class Fix *default_accel();
   void sample();
   void commit();
   void finish(int i);

@@ -41,6 +41,9 @@ granwave_error_cases(diagnostics_error diagnostics_bad.lmp cmd
     "lockin_period|fix l all lockin 2e4|shorter than two timesteps"
     "lockin_keyword|fix l all lockin 100 phase 1|unknown keyword phase"
     "contact_args|compute c all contact/local 1|no arguments expected")
+granwave_error_test(diagnostics_error_lockin_driven diagnostics_bad.lmp
+                    "3 of its atoms are driven by fix wall/drive d, and f/m is not their acceleration"
+                    -var pre "fix d three wall/drive x step 1e-7" -var cmd "fix l all lockin 100")
 granwave_error_test(diagnostics_error_contact_pair diagnostics_bad.lmp
                     "requires pair_style hertz/lattice" -var cmd "compute c all contact/local"
                     -var pairstyle "granular"

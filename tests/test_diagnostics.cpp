@@ -106,8 +106,12 @@ TEST_F(LammpsTest, LockinReadsThePrescribedAccelerationOfAWall)
       "fix integ all gear5\n"
       "fix drive left wall/drive x sine 1e-5 100\n"
       "fix lock all lockin 100 start 0.01 accel f_integ\n"
+      // without accel the accelerations are the integrating gear5's too
+      "fix lock2 all lockin 100 start 0.01\n"
       "run 2000");
   EXPECT_EQ(evaluate(lmp, "f_lock[1]"), 5.0);
+  EXPECT_EQ(gather(lmp, find_fix(lmp, "lock2")->array_atom, 6),
+            gather(lmp, find_fix(lmp, "lock")->array_atom, 6));
   const double w = 2.0 * M_PI * 100.0;
   const auto out = gather(lmp, find_fix(lmp, "lock")->array_atom, 6);
   const auto x = gather(lmp, "x");
