@@ -16,6 +16,7 @@
 #include "fix_wall_drive.h"
 #include "force.h"
 #include "group.h"
+#include "group_overlap.h"
 #include "memory.h"
 #include "modify.h"
 #include "simd.h"
@@ -118,6 +119,19 @@ void FixGear5::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix gear5 does not support run_style respa");
   reset_dt();
+
+  // a second integrator of the same atoms moves them twice per step, and
+  // LAMMPS only warns
+  for (int m = 0; m < modify->nfix; m++) {
+    const Fix *other = modify->fix[m];
+    if (other == this || !other->time_integrate) continue;
+    const bigint n = granwave::group_overlap(lmp, groupbit, other->groupbit);
+    if (n > 0)
+      error->all(FLERR,
+                 "Fix gear5 {}: fix {} {} also integrates {} of its atoms; unfix one of them, or "
+                 "give them groups that do not overlap",
+                 id, other->id, other->style, n);
+  }
 
   // components moved by fix wall/drive are neither integrated nor put at
   // rest here, whatever the order in which the fixes were defined

@@ -18,6 +18,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "group_overlap.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -147,14 +148,10 @@ Fix *FixLockin::default_accel()
     id_accel_logged = gears[0]->id;
     return gears[0];
   }
-  const int *mask = atom->mask;
   for (int m = 0; m < modify->nfix; m++) {
     const Fix *drive = modify->fix[m];
     if (strcmp(drive->style, "wall/drive") != 0) continue;
-    bigint n = 0, nall = 0;
-    for (int i = 0; i < atom->nlocal; i++)
-      if ((mask[i] & groupbit) && (mask[i] & drive->groupbit)) n++;
-    MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    const bigint nall = granwave::group_overlap(lmp, groupbit, drive->groupbit);
     if (nall > 0)
       error->all(FLERR,
                  "Fix lockin {}: {} of its atoms are driven by fix wall/drive {}, and f/m is not "

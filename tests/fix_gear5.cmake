@@ -30,6 +30,14 @@ granwave_error_test(fix_gear5_gravity_not_gravity gear5_bad.lmp
 granwave_error_test(fix_gear5_gravity_not_disabled gear5_bad.lmp
                     "fix grav applies its force itself.*define it with the keyword disable"
                     -var args "gravity grav" -var grav "vector 0 -1 0")
+# a second integrator of the same atoms (LAMMPS only warns); of others, fine
+granwave_error_test(fix_gear5_integrated_twice gear5_bad.lmp
+                    "Fix gear5 g: fix nve nve also integrates 1 of its atoms" -var other "fix nve all nve")
+add_test(NAME fix_gear5_other_integrator
+         COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_bad.lmp -log none
+                 -var args "gravity grav" -var other "fix nve top nve")
+set_tests_properties(fix_gear5_other_integrator PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR|WARNING: Fix gear5|more than once"
+                     PASS_REGULAR_EXPRESSION "Loop time")
 # a disabled fix gravity that no fix gear5 applies: a warning, only then
 add_test(NAME fix_gear5_gravity_unused
          COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_bad.lmp -log none)
