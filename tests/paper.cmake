@@ -16,3 +16,6 @@ granwave_error_cases(packing_bad ../../inputs/in.packing construction
   "construction|lattice|construction must be sites, spaced or deposit, not lattice")
 granwave_error_test(packing_bad_spacing ../../inputs/in.packing
   "spacing must be at least 1" -var construction spaced -var spacing 0.99)
+# tools/gaps.py finds a planted slip line (no LAMMPS run).
+add_test(NAME gaps_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gaps.py
+         ${PROJECT_SOURCE_DIR}/tools)

@@ -381,7 +381,8 @@ def markdown(size, sc, res, figs, timings):
            "b = %s +- %s, dv/dh = %s +- %s (m/s)/m, <v> = %s m/s"
            % (_f(r4["exponent"]), _f(r4["exponent_err"], 2), _f(r4["slope"]),
               _f(r4["slope_err"], 2), _f(r4["mean"], 4)) if r4 else
-           "**not measured**: %s has no output (its packing did not settle, see logs/)"
+           "**not measured**: %s has no output (its packing did not settle, see logs/; "
+           "at 256 x 256 and 4 g the packing has no static equilibrium, doc/paper.md)"
            % sc["gravity"][GRAVITIES[1]]),
         "| the bottom boundary hardly changes the curve (half-height box) | half height: "
         "b = %s +- %s; v_half - v_full at the same depths: mean %s m/s, rms about the mean "
