@@ -9,22 +9,31 @@
    `clear` recreates LAMMPS's style tables and no hook tells a library user,
    so the launcher reads the top-level input itself, line by line as
    Input::file() does, runs each command with Input::one() and registers
-   the styles again whenever the style tables lost them.
+   the styles again whenever the style tables lost them. A `clear` inside
+   an included file runs within LAMMPS's include, out of the launcher's
+   reach: an include whose file clears and then uses a granwave style stops
+   with an ERROR that says so, before it runs.
 ------------------------------------------------------------------------- */
 
 #include "granwave_register.h"
 #include "plugin.h"
 
+#include "comm.h"
+#include "error.h"
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
+#include "variable.h"
 
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mpi.h>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -50,6 +59,85 @@ void register_builtin(LAMMPS *lmp)
 bool styles_lost(LAMMPS *lmp)
 {
   return !builtin_disabled() && lmp->force->pair_map->count("hertz/lattice") == 0;
+}
+
+// the names of granwave's styles, as register_styles hands them out
+std::set<std::string> style_names;
+void record_name(lammpsplugin_t *plugin, void *)
+{
+  style_names.insert(plugin->name);
+}
+
+// ${name} and $x of an index, string or equal variable, as LAMMPS would
+// substitute them in an include command
+std::string substitute(LAMMPS *lmp, const std::string &text)
+{
+  std::string out;
+  for (size_t i = 0; i < text.size(); i++) {
+    if (text[i] != '$' || i + 1 == text.size()) {
+      out += text[i];
+      continue;
+    }
+    size_t end = i + 2;
+    std::string name(1, text[i + 1]);
+    if (text[i + 1] == '{') {
+      end = text.find('}', i + 2);
+      if (end == std::string::npos) return text;
+      name = text.substr(i + 2, end - i - 2);
+      end++;
+    }
+    const char *value = lmp->input->variable->retrieve(name.c_str());
+    out += value ? value : text.substr(i, end - i);
+    i = end - 1;
+  }
+  return out;
+}
+
+// First line of FILE that uses a granwave style, itself or through a file
+// it includes; with after_clear only lines after a `clear`, whose line goes
+// to clear_line. 0 if none.
+int style_line(LAMMPS *lmp, const std::string &file, bool after_clear, int &clear_line)
+{
+  FILE *in = std::fopen(file.c_str(), "r");
+  if (!in) return 0;    // LAMMPS's include reports it
+  char buf[4096];
+  int line = 0, found = 0, nested = 0;
+  clear_line = 0;
+  while (!found && std::fgets(buf, sizeof(buf), in)) {
+    line++;
+    std::string text(buf);
+    std::istringstream words(text.substr(0, text.find('#')));
+    std::string word;
+    if (!(words >> word)) continue;
+    if (word == "clear") clear_line = line;
+    if (after_clear && !clear_line) continue;
+    std::string first = word, next;
+    do
+      if (style_names.count(word)) found = line;
+    while (words >> word);
+    std::istringstream again(text);
+    if (first == "include" && again >> word >> next &&
+        style_line(lmp, substitute(lmp, next), false, nested))
+      found = line;
+  }
+  std::fclose(in);
+  return found;
+}
+
+void check_include(LAMMPS *lmp, const std::string &command)
+{
+  std::istringstream words(command);
+  std::string word, file;
+  if (!(words >> word) || word != "include" || !(words >> file)) return;
+  int lines[2] = {0, 0};
+  if (lmp->comm->me == 0) lines[0] = style_line(lmp, substitute(lmp, file), true, lines[1]);
+  MPI_Bcast(lines, 2, MPI_INT, 0, lmp->world);
+  if (lines[0])
+    lmp->error->all(FLERR,
+                    "{}: the clear in line {} removes granwave's styles, which line {} uses; "
+                    "lmp_granwave restores them only after a clear in the top-level input: "
+                    "move the clear there, before the include",
+                    substitute(lmp, file), lines[1], lines[0]);
 }
 
 // Next command of the top-level input on rank 0, with LAMMPS's rules: a
@@ -94,6 +182,7 @@ void run_input(LAMMPS *lmp)
     if (n == 0) break;
     command.resize(n - 1);
     MPI_Bcast(&command[0], n - 1, MPI_CHAR, 0, lmp->world);
+    check_include(lmp, command);
     lmp->input->one(command);
     if (styles_lost(lmp)) register_builtin(lmp);
   }
@@ -111,6 +200,7 @@ int main(int argc, char **argv)
   // command_map survives `clear`, so the plugin command stays available
   (*lmp->input->command_map)["plugin"] = &plugin_command_creator;
   register_builtin(lmp);
+  granwave::register_styles(lmp, nullptr, &record_name);
 
   run_input(lmp);
   delete lmp;
