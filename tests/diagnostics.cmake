@@ -48,3 +48,8 @@ granwave_error_test(diagnostics_error_contact_pair diagnostics_bad.lmp
                     "requires pair_style hertz/lattice" -var cmd "compute c all contact/local"
                     -var pairstyle "granular"
                     -var paircoeff "* * hertz 1e8 0 tangential linear_nohistory 0 0")
+
+# tools/front.py (the dump-based front of a pulse) on a planted front that
+# starts at step 5000, with the time step from the log
+add_test(NAME front_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_front_tool.py
+         ${PROJECT_SOURCE_DIR}/tools)

@@ -1,9 +1,13 @@
 #!/usr/bin/python3
 """Wave front of a pulse run from the per-bead dumps of inputs/in.pulse.
 
-usage: tools/front.py --Y Y [--rho 2500] [--D 1e-3] [--dt 1e-6] PREFIX
+usage: tools/front.py --Y Y (--log LOG | --dt DT) [--D 1e-3] [--quiet] PREFIX
 reads PREFIX.<step>.dump (id x y vx vy diameter c_kea, sorted by id) and prints
 per-frame median front column, the crossing time and the mean front speed.
+Nothing is guessed: times count from the first dump's step (in.pulse writes
+one at the pulse's start, whatever the step number), the time step comes from
+the run's log (its last timestep command) or --dt, and the beads per row from
+the first dump; --dt that contradicts the log is an error.
 
 Front (paper, Sec. III): in each row the bead of maximum total energy, kinetic
 plus elastic; the elastic energy of a contact, (2/5) Y sqrt(Reff) d^(5/2), is
@@ -21,9 +25,11 @@ of the row.
 import argparse
 import glob
 import re
+import sys
+
 import numpy as np
 
-from granwave_io import lattice, read_dump
+from granwave_io import lattice, read_dump, read_timestep
 
 
 def pairs(idx, x):
@@ -50,19 +56,45 @@ def elastic(d, pr, Y):
     return out
 
 
+def row_length(y, D):
+    """Beads in the lowest row: those within a quarter row spacing of the lowest y."""
+    return int(np.count_nonzero(y < y.min() + 0.25 * np.sqrt(3) / 2 * D))
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument('prefix')
-    ap.add_argument('--Y', type=float, required=True)
-    ap.add_argument('--D', type=float, default=1e-3)
-    ap.add_argument('--dt', type=float, default=1e-6)
-    ap.add_argument('--nx', type=int, default=256)
-    ap.add_argument('--quiet', action='store_true')
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('prefix', metavar='PREFIX', help='reads PREFIX.<step>.dump')
+    ap.add_argument('--Y', type=float, required=True, help='Hertz constant of the run (Pa)')
+    ap.add_argument('--log', metavar='LOG', help="the run's LAMMPS log: the time step")
+    ap.add_argument('--dt', type=float, metavar='DT', help='time step (s), if no log')
+    ap.add_argument('--D', type=float, default=1e-3, metavar='M',
+                    help='mean bead diameter, for the row spacing and the crossing distance '
+                    '(default 1e-3)')
+    ap.add_argument('--quiet', action='store_true', help='no per-frame lines')
     a = ap.parse_args()
+    if a.log:
+        try:
+            dt = read_timestep(a.log)
+        except (OSError, ValueError) as e:
+            sys.exit("ERROR: %s" % e)
+        if a.dt is not None and a.dt != dt:
+            sys.exit("ERROR: --dt %g contradicts the log's timestep %g" % (a.dt, dt))
+    elif a.dt is not None:
+        dt = a.dt
+    else:
+        sys.exit("ERROR: give the run's log (--log LOG) or its time step (--dt DT)")
     files = [f for f in glob.glob(a.prefix + '.*.dump') if re.search(r'\.\d+\.dump$', f)]
+    if len(files) < 2:
+        sys.exit("ERROR: %d dumps %s.<step>.dump; in.pulse writes them with -var dumpdt"
+                 % (len(files), a.prefix))
     frames = sorted(read_dump(f) for f in files)
-    d0 = frames[0][1]
-    idx = lattice(d0['x'], d0['y'], a.nx)
+    step0, d0 = frames[0]
+    nx = row_length(d0['y'], a.D)
+    if len(d0['x']) % nx:
+        sys.exit("ERROR: %d beads are not rows of %d (the lowest row of the first dump)"
+                 % (len(d0['x']), nx))
+    idx = lattice(d0['x'], d0['y'], nx)
     pr = pairs(idx, d0['x'])
     e0 = elastic(d0, pr, a.Y)
     ny, nx = idx.shape
@@ -70,7 +102,7 @@ def main():
     for step, d in frames:
         e = d['c_kea'] + elastic(d, pr, a.Y) - e0
         c = np.argmax(e[idx], axis=1)
-        t.append(step * a.dt)
+        t.append((step - step0) * dt)
         col.append(c)
         xf.append(d['x'][idx[np.arange(ny), c]] - d0['x'][idx[:, 0]])
     t, col, xf = np.array(t), np.array(col), np.array(xf)
