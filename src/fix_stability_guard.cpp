@@ -19,6 +19,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
@@ -85,7 +86,34 @@ FixStabilityGuard::~FixStabilityGuard()
 
 int FixStabilityGuard::setmask()
 {
-  return END_OF_STEP;
+  return PRE_EXCHANGE | END_OF_STEP;
+}
+
+/* ----------------------------------------------------------------------
+   atoms that crossed a fixed boundary are dropped at this exchange, and
+   LAMMPS would stop later with "Lost atoms", without step or cause: a run
+   blows up between two checks as well, so look at every re-neighboring
+------------------------------------------------------------------------- */
+
+void FixStabilityGuard::pre_exchange()
+{
+  double **x = atom->x;
+  const double *lo = domain->boxlo, *hi = domain->boxhi;
+  tagint bad = MAXTAGINT;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int d = 0; d < domain->dimension; d++) {
+      const bool out = !std::isfinite(x[i][d]) || (domain->boundary[d][0] == 1 && x[i][d] < lo[d]) ||
+          (domain->boundary[d][1] == 1 && x[i][d] >= hi[d]);
+      if (out) bad = std::min(bad, atom->tag[i]);
+    }
+  tagint bad_all;
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (bad_all == MAXTAGINT) return;
+  // the estimates of the last check: the state now has flown apart
+  error->all(FLERR,
+             "Fix stability/guard: atom {} left the box at step {}, between two checks (every "
+             "{} steps); {}",
+             bad_all, update->ntimestep, nevery, cause());
 }
 
 /* ---------------------------------------------------------------------- */

@@ -28,6 +28,7 @@ class FixStabilityGuard : public Fix {
   FixStabilityGuard(class LAMMPS *, int, char **);
   ~FixStabilityGuard() override;
   int setmask() override;
+  void pre_exchange() override;
   void init() override;
   void setup(int) override;
   void end_of_step() override;

@@ -20,6 +20,10 @@ guard_error(heavy_damping
 guard_error(pulse_half_diameter
             "overlap of atoms [0-9]+ and [0-9]+ is .* at step 0; dt = 5e-07 is below the stable estimate .*check the load"
             -var A 5e-4 -var dt 5e-7)
+# atoms lost between two checks: the guard's ERROR, not LAMMPS's "Lost atoms"
+guard_error(lost_between_checks
+            "atom [0-9]+ left the box at step 10, between two checks \\(every 200 steps\\); likely cause: time step 2e-05 too large"
+            -var dt 2e-5 -var every 200)
 guard_error(unknown_keyword "unknown keyword foo" -var guardargs foo)
 guard_error(no_such_ledger "fix ID nosuch does not exist" -var guardargs "energy nosuch 0.1")
 guard_error(bad_every "N 0: must be > 0" -var every 0)
