@@ -26,14 +26,15 @@ import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
 G = 9.81
-# window: cycles of each lock-in window of the drive (inputs/in.drive)
+# window: cycles of each lock-in window of the drive (inputs/in.drive);
+# g2: Fig. 3's second gravity in g, the paper's 4 where the packing stands:
+# at 256 x 256 it has no static equilibrium above 2-3 g (doc/paper.md)
 SIZES = {
-    "test": dict(NX=32, NY=16, DNX=16, DNY=8, duration=0.04, window=1),
-    "quick": dict(NX=128, NY=64, DNX=32, DNY=16, duration=0.2, window=4),
-    "medium": dict(NX=128, NY=128, DNX=128, DNY=128, duration=1.28, window=8),
-    "full": dict(NX=256, NY=256, DNX=256, DNY=256, duration=2.56, window=16),
+    "test": dict(NX=32, NY=16, DNX=16, DNY=8, duration=0.04, window=1, g2=4),
+    "quick": dict(NX=128, NY=64, DNX=32, DNY=16, duration=0.2, window=4, g2=4),
+    "medium": dict(NX=128, NY=128, DNX=128, DNY=128, duration=1.28, window=8, g2=4),
+    "full": dict(NX=256, NY=256, DNX=256, DNY=256, duration=2.56, window=16, g2=2),
 }
-GRAVITIES = (G, 4 * G)            # Fig. 3: overlaps under 4 g are 4^(2/3) = 2.5 times larger
 AMPLITUDES = (0.005, 0.01, 0.02, 0.04)   # Fig. 4, in D
 POLY_P = 0.01
 DT = 1e-6                         # inputs/in.params (pulses, drives); in.equilibrate: 2e-6
@@ -51,6 +52,11 @@ def drive_name(pack):
     return "drive_%s" % pack
 
 
+def gravities(size):
+    """Fig. 3's two gravities (m/s^2) for one size."""
+    return (G, SIZES[size]["g2"] * G)
+
+
 def scenes(size):
     """Names of the runs of each figure for one size."""
     s = SIZES[size]
@@ -59,7 +65,8 @@ def scenes(size):
     return dict(
         mono=pulse_name(mono, 0.01), poly=pulse_name(poly, 0.01),
         amplitudes={A: pulse_name(mono, A) for A in AMPLITUDES},
-        gravity={g: pulse_name(packing_name("mono", nx, ny, g), 0.01) for g in GRAVITIES},
+        gravities=gravities(size),
+        gravity={g: pulse_name(packing_name("mono", nx, ny, g), 0.01) for g in gravities(size)},
         half=pulse_name(packing_name("mono", nx, ny // 2, G), 0.01),
         drive_mono=drive_name(packing_name("mono", s["DNX"], s["DNY"], G)),
         drive_poly=drive_name(packing_name("poly", s["DNX"], s["DNY"], G)),
@@ -103,7 +110,7 @@ def tasks(size):
                          **{"in": pack + ".eq"})
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]
     runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"] // 2, G, 0.01),
-             ("mono", s["NY"], 4 * G, 0.01)]
+             ("mono", s["NY"], gravities(size)[1], 0.01)]
     for disperse, ny, g, A in runs:
         pack = packing(disperse, s["NX"], ny, g)
         name = pulse_name(pack, A)

@@ -11,7 +11,7 @@ import analysis as an
 import drive as dr
 import figures as fg
 from granwave_io import read_dump, read_front, read_local, read_speed, read_timestep
-from pipeline import GRAVITIES, POLY_P, scenes
+from pipeline import POLY_P, scenes
 
 D = 1e-3      # bead diameter (m), inputs/in.params
 ACCEL = 4.905  # drive acceleration amplitude (m/s^2), inputs/in.drive
@@ -66,8 +66,9 @@ def pulses(out, sc, res):
 
     # Fig. 3: two gravities and the half-height box
     curves = []
-    for g in GRAVITIES:
-        if g != GRAVITIES[0] and not os.path.exists(path(sc["gravity"][g], ".speed")):
+    gravities = sc["gravities"]
+    for g in gravities:
+        if g != gravities[0] and not os.path.exists(path(sc["gravity"][g], ".speed")):
             # a stronger gravity's run that did not finish: the report says so
             res.setdefault("not_run", []).append(sc["gravity"][g])
             continue
@@ -76,13 +77,13 @@ def pulses(out, sc, res):
         curves.append(("%dx%d, g = %g m/s^2" % (sc["NX"], sc["NY"], g), h, v, err))
     h2, v2, e2 = profile(sc["half"])
     res["depth_half"] = an.depth_profile(v2, D)
-    h1, v1, _ = profile(sc["gravity"][GRAVITIES[0]])
+    h1, v1, _ = profile(sc["gravity"][gravities[0]])
     k = len(v2)
     diff = v2 - v1[-k:]          # same depths: the top k rows of the full box
     res["half_vs_full"] = dict(mean_offset=float(diff.mean()),
                                shape_rms=float(np.std(diff)),
                                full_range=float(np.ptp(v1[-k:])))
-    curves.append(("%dx%d (half height), g = %g m/s^2" % (sc["NX"], sc["NY"] // 2, GRAVITIES[0]),
+    curves.append(("%dx%d (half height), g = %g m/s^2" % (sc["NX"], sc["NY"] // 2, gravities[0]),
                    h2, v2, e2))
     figs.append(fg.depth_curves(out, "fig3_depth_gravity.png",
                                 "front velocity vs depth (fix front/speed, 20-80 % of the width)",
@@ -345,7 +346,8 @@ def drive_rows(res, sc):
 
 
 def markdown(size, sc, res, figs, timings):
-    g1, g4 = ("depth_g%g" % g for g in GRAVITIES)
+    gravities = sc["gravities"]
+    g1, g4 = ("depth_g%g" % g for g in gravities)
     r1, rh = res[g1], res["depth_half"]
     r4 = res.get(g4)
     cm, cp = res["contacts_mono"], res["contacts_poly"]
@@ -374,16 +376,18 @@ def markdown(size, sc, res, figs, timings):
         "[%s, %s] at g; surface/bottom = %s (continuum: %s) |"
         % (_f(r1["exponent"]), _f(r1["exponent_err"], 2), _f(r1["exponent_lower_half"], 2),
            _f(r1["exponent_upper_half"], 2), _f(r1["ratio"], 4), _f(r1["ratio_continuum"])),
-        "| depth dependence grows with gravity | g = %g: b = %s +- %s, dv/dh = %s +- %s "
+        "| depth dependence grows with gravity%s | g = %g: b = %s +- %s, dv/dh = %s +- %s "
         "(m/s)/m, <v> = %s m/s; g = %g: %s |"
-        % (GRAVITIES[0], _f(r1["exponent"]), _f(r1["exponent_err"], 2), _f(r1["slope"]),
-           _f(r1["slope_err"], 2), _f(r1["mean"], 4), GRAVITIES[1],
+        % ("" if gravities[1] == 4 * gravities[0] else
+           " (paper: g and 4 g; here %g g, as at %d x %d the 4 g packing has no static "
+           "equilibrium, doc/paper.md)" % (gravities[1] / gravities[0], sc["NX"], sc["NY"]),
+           gravities[0], _f(r1["exponent"]), _f(r1["exponent_err"], 2), _f(r1["slope"]),
+           _f(r1["slope_err"], 2), _f(r1["mean"], 4), gravities[1],
            "b = %s +- %s, dv/dh = %s +- %s (m/s)/m, <v> = %s m/s"
            % (_f(r4["exponent"]), _f(r4["exponent_err"], 2), _f(r4["slope"]),
               _f(r4["slope_err"], 2), _f(r4["mean"], 4)) if r4 else
-           "**not measured**: %s has no output (its packing did not settle, see logs/; "
-           "at 256 x 256 and 4 g the packing has no static equilibrium, doc/paper.md)"
-           % sc["gravity"][GRAVITIES[1]]),
+           "**not measured**: %s has no output (its packing did not settle, see logs/)"
+           % sc["gravity"][gravities[1]]),
         "| the bottom boundary hardly changes the curve (half-height box) | half height: "
         "b = %s +- %s; v_half - v_full at the same depths: mean %s m/s, rms about the mean "
         "%s m/s (full box's range over those rows %s m/s) |"
@@ -398,9 +402,10 @@ def markdown(size, sc, res, figs, timings):
         "| mean v per amplitude (surface row) | %s |"
         % ", ".join("A = %s D: %s m/s (%s)" % (k[7:], _f(res[k]["mean"], 4),
                                               _f(res[k]["surface_row"], 4)) for k in A),
-        "| sound propagates along the surface | surface row v / <v> = %s (g), %s (4 g) |"
+        "| sound propagates along the surface | surface row v / <v> = %s (g), %s (%g g) |"
         % (_f(r1["surface_row"] / r1["mean"], 4),
-           _f(r4["surface_row"] / r4["mean"], 4) if r4 else "not measured"),
+           _f(r4["surface_row"] / r4["mean"], 4) if r4 else "not measured",
+           gravities[1] / gravities[0]),
         "| the front slows down with time | A = 0.01 D: %s m/s in the first, %s m/s in the "
         "last window, %s %% less |" % (_f(st["first"], 4), _f(st["last"], 4),
                                        _f(100 * st["decrease"], 2)),
