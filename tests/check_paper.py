@@ -84,6 +84,7 @@ def check_records(out):
     copy = os.path.join(out, "lmp_copy")
     with open(os.environ["GRANWAVE_LMP"], "rb") as f, open(copy, "wb") as g:
         g.write(f.read() + b"\0")
+    os.chmod(copy, 0o755)
     other = pipeline.Runner(root, out, lmp=copy).stamps(todo)
     assert all(other[k] != base[k] for k in base), "a changed binary must rerun everything"
     print("records: a packing's P reruns its 3 dependants only; a changed binary reruns all; "

@@ -21,6 +21,7 @@ import json
 import os
 import re
 import subprocess
+import sys
 import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
@@ -175,6 +176,9 @@ class Runner:
         self.root, self.outdir, self.np, self.interval = root, outdir, np_, interval
         self.inputs = os.path.join(root, "inputs")
         self.lmp = lmp or os.path.join(root, "build", "lmp_granwave")
+        if not os.access(self.lmp, os.X_OK):
+            sys.exit("ERROR: %s is not an executable; build it (tools/test) or give --lmp PATH"
+                     % self.lmp)
         self.made_path = os.path.join(outdir, "made.json")
         self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
         self.lock = threading.Lock()
