@@ -8,6 +8,7 @@
 #include "comm.h"
 #include "error.h"
 #include "memory.h"
+#include "restart_args.h"
 
 #include <algorithm>
 
@@ -16,7 +17,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 FixLatticeBonds::FixLatticeBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), built(0), npartner(nullptr), partner(nullptr), nslot(0), nmax_grown(0)
+    Fix(lmp, narg, arg), built(0), tolerance(-1.0), npartner(nullptr), partner(nullptr), nslot(0), nmax_grown(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix LATTICE_BONDS command");
 
@@ -51,16 +52,18 @@ int FixLatticeBonds::setmask()
 }
 
 /* ----------------------------------------------------------------------
-   global state in one value: 0 before the topology is built, else 1 +
-   the partner slots per atom. Files of earlier versions hold 1 once built,
-   with the fixed 12 slots: read as such. Modify::add_fix() calls restart()
-   before unpack_restart(), so the slots exist when the partner IDs arrive.
+   global state: restart_args.h's tag, then 0 before the topology is
+   built, else 1 + the partner slots per atom, then the tolerance it was
+   frozen with. Files of earlier versions hold the state alone (no tag), 1
+   once built with the fixed 12 slots: read as such, tolerance unknown.
+   Modify::add_fix() calls restart() before unpack_restart(), so the slots
+   exist when the partner IDs arrive.
 ------------------------------------------------------------------------- */
 
 void FixLatticeBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double list[1] = {built ? 1.0 + nslot : 0.0};
+    const double list[3] = {granwave::RESTART_TAG, built ? 1.0 + nslot : 0.0, tolerance};
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(list), 1, fp);
@@ -69,7 +72,10 @@ void FixLatticeBonds::write_restart(FILE *fp)
 
 void FixLatticeBonds::restart(char *buf)
 {
-  const double state = reinterpret_cast<double *>(buf)[0];
+  const double *list = reinterpret_cast<double *>(buf);
+  const bool tagged = list[0] == granwave::RESTART_TAG;
+  const double state = tagged ? list[1] : list[0];
+  tolerance = tagged ? list[2] : -1.0;
   if (!(state >= 0.0 && state <= 1.0 + MAXPARTNER) || state != static_cast<int>(state))
     error->all(FLERR, "Fix LATTICE_BONDS: invalid topology record {} in the restart file", state);
   built = state > 0.0 ? 1 : 0;

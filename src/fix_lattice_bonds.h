@@ -48,6 +48,7 @@ class FixLatticeBonds : public Fix {
   void set_slots(int);
 
   int built;            // 1 once the topology is frozen
+  double tolerance;     // pair tolerance it was frozen with; < 0 if not known
   int *npartner;        // number of bonded partners of each owned atom
   tagint **partner;     // their atom IDs, nslot per atom (nullptr if 0)
 

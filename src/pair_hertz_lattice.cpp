@@ -275,6 +275,7 @@ void PairHertzLattice::build_topology()
                    tolerance);
 
   fix_bonds->built = 1;
+  fix_bonds->tolerance = tolerance;
   bonds_ncalls = -1;
 }
 
@@ -476,6 +477,14 @@ void PairHertzLattice::init_style()
   if (modify->find_fix(FIX_ID) < 0) modify->add_fix(fmt::format("{} all LATTICE_BONDS", FIX_ID));
   fix_bonds = dynamic_cast<FixLatticeBonds *>(modify->fix[modify->find_fix(FIX_ID)]);
   if (!fix_bonds) error->all(FLERR, "Fix ID {} is reserved for pair style hertz/lattice", FIX_ID);
+  // a redefined pair style (or one after read_restart) keeps the bonds
+  if (fix_bonds->built && fix_bonds->tolerance >= 0.0 && fix_bonds->tolerance != tolerance &&
+      comm->me == 0)
+    error->warning(FLERR,
+                   "Pair hertz/lattice: tolerance {} is not the {} the topology was frozen "
+                   "with; the frozen bonds stay (a topology is frozen once, at the first run of "
+                   "a system that has none)",
+                   tolerance, fix_bonds->tolerance);
 
   damping = 0;
   for (int i = 1; i <= atom->ntypes; i++)

@@ -48,3 +48,21 @@ granwave_error_test(pair_hertz_lattice_unbonded_error hertz_lattice_run.lmp
                     "1 non-bonded pairs in contact at step 120"
                     -var out unbonded_error -var n1 200
                     -var pairopts "unbonded error check 10")
+
+# another tolerance once the topology is frozen (same process, then after
+# read_restart): the bonds stay, with a WARNING each time; none for the same
+foreach(case "changed|0.2" "same|0.05")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 tol)
+  set(rundir ${CMAKE_CURRENT_BINARY_DIR}/runs/pair_hertz_lattice_tolerance_${name})
+  file(MAKE_DIRECTORY ${rundir})
+  add_test(NAME pair_hertz_lattice_tolerance_${name}
+           COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/hertz_lattice_retolerance.lmp
+                   -log none -var inputs ${PROJECT_SOURCE_DIR}/inputs -var tol ${tol})
+  set_tests_properties(pair_hertz_lattice_tolerance_${name} PROPERTIES WORKING_DIRECTORY ${rundir})
+endforeach()
+set_tests_properties(pair_hertz_lattice_tolerance_changed PROPERTIES PASS_REGULAR_EXPRESSION
+  "tolerance 0.2 is not the 0.05 the topology was frozen with.*Reading restart file.*tolerance 0.2 is not the 0.05")
+set_tests_properties(pair_hertz_lattice_tolerance_same PROPERTIES
+  FAIL_REGULAR_EXPRESSION "WARNING: Pair hertz/lattice: tolerance|ERROR" PASS_REGULAR_EXPRESSION "Loop time")
