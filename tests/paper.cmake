@@ -19,3 +19,10 @@ granwave_error_test(packing_bad_spacing ../../inputs/in.packing
 # tools/gaps.py finds a planted slip line (no LAMMPS run).
 add_test(NAME gaps_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gaps.py
          ${PROJECT_SOURCE_DIR}/tools)
+
+# in.drive's own checks of its variables: one ERROR line each
+granwave_error_cases(drive_error drive_bad.lmp window
+    "window_too_long|99|window = 99 cycles of a 2-cycle drive. use -var window 1 or less"
+    "window_zero|0|window = 0 cycles of a 2-cycle drive")
+granwave_error_test(drive_error_resume drive_bad.lmp "resume must be no .* or yes .*, not maybe"
+                    -var window 1 -var resume maybe)
