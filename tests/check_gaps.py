@@ -53,4 +53,7 @@ with tempfile.TemporaryDirectory() as tmp:
     assert abs(float(last[1]) - gap[-1]) < 1e-10, lines[-1]
     bad = run(tmp, ids[:-1], x.ravel()[:-1], y.ravel()[:-1])
     assert bad.returncode != 0 and "ERROR: 1151 beads are not rows of 48" in bad.stderr, bad.stderr
+    # another box's row length that divides the count: rows would mix
+    bad = run(tmp, ids, x.ravel(), y.ravel(), "--nx", "24")
+    assert bad.returncode != 0 and "not rows of 24: rows overlap in y" in bad.stderr, bad.stderr
 print("gaps: planted slip line found in all %d rows" % NY)

@@ -91,10 +91,10 @@ def main():
     frames = sorted(read_dump(f) for f in files)
     step0, d0 = frames[0]
     nx = row_length(d0['y'], a.D)
-    if len(d0['x']) % nx:
-        sys.exit("ERROR: %d beads are not rows of %d (the lowest row of the first dump)"
-                 % (len(d0['x']), nx))
-    idx = lattice(d0['x'], d0['y'], nx)
+    try:
+        idx = lattice(d0['x'], d0['y'], nx)
+    except ValueError as e:
+        sys.exit("ERROR: %s (the lowest row of the first dump)" % e)
     pr = pairs(idx, d0['x'])
     e0 = elastic(d0, pr, a.Y)
     ny, nx = idx.shape

@@ -42,11 +42,11 @@ def main():
         sys.exit("ERROR: %s: %s" % (a.dump, e))
     if not {"id", "x", "y"} <= set(d):
         sys.exit("ERROR: %s needs the columns id x y" % a.dump)
-    n = len(d["x"])
-    nx = a.nx or int(round(np.sqrt(n)))
-    if n % nx:
-        sys.exit("ERROR: %d beads are not rows of %d; give --nx" % (n, nx))
-    idx, gap = row_gaps(d, nx, a.D)
+    nx = a.nx or int(round(np.sqrt(len(d["x"]))))
+    try:
+        idx, gap = row_gaps(d, nx, a.D)
+    except ValueError as e:
+        sys.exit("ERROR: %s; give --nx" % e)
     for r in range(0, len(gap), a.every):
         j = int(np.argmax(gap[r]))
         print("row %4d  largest gap %10.3e m at x = %.5f m" % (r, gap[r, j], d["x"][idx[r, j]]))

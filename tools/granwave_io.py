@@ -64,9 +64,15 @@ def read_local(path):
 
 
 def lattice(x, y, nx):
-    """idx[row, column] of a packing of rows of nx beads (row 0 lowest)."""
+    """idx[row, column] of a packing of rows of nx beads (row 0 lowest); a
+    ValueError if the beads are not rows of nx (another box's nx)."""
+    if nx < 1 or len(x) % nx:
+        raise ValueError("%d beads are not rows of %d" % (len(x), nx))
     order = np.lexsort((x, y))
     idx = order.reshape(len(x) // nx, nx)
+    yr = y[idx]
+    if (yr.max(axis=1)[:-1] >= yr.min(axis=1)[1:]).any():
+        raise ValueError("%d beads are not rows of %d: rows overlap in y" % (len(x), nx))
     # rows are ~0.87 D apart in y, far more than any bead's offset in a row
     for r in range(idx.shape[0]):
         idx[r] = idx[r][np.argsort(x[idx[r]])]
