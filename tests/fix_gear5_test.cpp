@@ -278,7 +278,8 @@ const std::string settling_packing =
 
 // A packing settling under gravity in SI units with dt = 1e-7 s for 20000
 // steps: none of the stored derivatives (nor x, v) is ever subnormal, so
-// the arithmetic never takes the slow denormal path (DESIGN.md pitfall).
+// the arithmetic never takes the slow denormal path (scaled derivatives
+// dt^k/k! x^(k) underflow there: a plain Gear-5 kernel ran 7x slower).
 TEST_F(LammpsTest, FixGear5NoSubnormalsInLongSiRun)
 {
   run(settling_packing + "fix grav all gravity 9.81 vector 0 -1 0\n"
