@@ -32,9 +32,8 @@ def read_frames(path):
 
 
 def read_local(path):
-    lines = open(path).read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ENTRIES"))
-    a = np.array([[float(v) for v in line.split()] for line in lines[start + 1:]])
+    """The entries of a dump local (tools/granwave_io) sorted by their first two columns."""
+    a = dc.granwave_io.read_local(path)
     return a[np.lexsort((a[:, 1], a[:, 0]))]
 
 

@@ -15,6 +15,10 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                                "tools"))
+import granwave_io  # noqa: E402  (the one dump reader)
+
 launcher, deck, mpirun = sys.argv[1], sys.argv[2], sys.argv[3:]
 
 
@@ -26,10 +30,10 @@ def run(out, mode, sort=0, nprocs=1):
 
 
 def read_dump(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-    return {int(line.split()[0]): [float(v) for v in line.split()[1:]] for line in lines[start:]}
+    """{atom ID: [the other columns]} of a dump (tools/granwave_io.read_dump)."""
+    _, d = granwave_io.read_dump(path)
+    columns = [c for c in d if c != "id"]
+    return {int(t): [float(d[c][k]) for c in columns] for k, t in enumerate(d["id"])}
 
 
 def by_initial_position(out, final):

@@ -6,8 +6,13 @@ GRANWAVE_LMP (launcher) and GRANWAVE_MPIRUN (mpirun with its flags)."""
 import os
 import shlex
 import subprocess
+import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                                "tools"))
+import granwave_io  # noqa: E402  (the one dump reader)
 
 LMP = os.environ["GRANWAVE_LMP"]
 MPIRUN = shlex.split(os.environ.get("GRANWAVE_MPIRUN", "mpirun"))
@@ -34,14 +39,11 @@ def run(deck, cwd, np_=1, env=None, **variables):
 
 
 def read_dump(path):
-    """Last snapshot of a text dump as (columns, array sorted by id)."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    columns = lines[start].split()[2:]
-    data = np.array([[float(v) for v in line.split()] for line in lines[start + 1:]])
-    data = data[np.argsort(data[:, columns.index("id")])]
-    return columns, data
+    """Last snapshot of a text dump as (columns, array sorted by id), for
+    column-wise comparisons: tools/granwave_io.read_dump as one array."""
+    _, d = granwave_io.read_dump(path)
+    columns = list(d)
+    return columns, np.column_stack([d[c] for c in columns])
 
 
 def scaled_diff(a, b):
