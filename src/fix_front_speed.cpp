@@ -146,20 +146,14 @@ void FixFrontSpeed::write_restart(FILE *fp)
 
 void FixFrontSpeed::restart(char *buf)
 {
-  const auto args = restart_args();
-  const double *list = reinterpret_cast<double *>(buf);
-  const std::string why = args.mismatch(list);
-  if (!why.empty())
-    error->all(FLERR,
-               "Fix front/speed {}: {}; the stored fits belong to that definition: define it "
-               "as before to continue, or give the fix another ID to start fresh",
-               id, why);
-  int m = args.size();
-  if (static_cast<int>(list[m + 1]) != nrows)
+  const double *list = granwave::restart_state(restart_args(), buf, "fits", [&](auto why) {
+    error->all(FLERR, "Fix front/speed {}: {}", id, why);
+  });
+  if (static_cast<int>(list[1]) != nrows)
     error->all(FLERR, "Fix front/speed {}: restart file has {} rows, compute {} has {}", id,
-               static_cast<int>(list[m + 1]), id_front, nrows);
-  clock.start(list[m], update->ntimestep, update->dt);
-  m += 2;
+               static_cast<int>(list[1]), id_front, nrows);
+  clock.start(list[0], update->ntimestep, update->dt);
+  int m = 2;
   for (int r = 0; r < nrows; r++) {
     passed[r] = static_cast<int>(list[m++]);
     for (int k = 0; k < granwave::LINE_NSUMS; k++)

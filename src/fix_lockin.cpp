@@ -301,15 +301,10 @@ void FixLockin::write_restart(FILE *fp)
 // would be carried into this fit: stop instead
 void FixLockin::restart(char *buf)
 {
-  const auto args = restart_args();
-  const double *list = reinterpret_cast<double *>(buf);
-  const std::string why = args.mismatch(list);
-  if (!why.empty())
-    error->all(FLERR,
-               "Fix lockin {}: {}; the stored sums belong to that definition: define it as "
-               "before to continue, or give the fix another ID to start a fresh fit",
-               id, why);
-  int m = args.size();
+  const double *list = granwave::restart_state(restart_args(), buf, "sums", [&](auto why) {
+    error->all(FLERR, "Fix lockin {}: {}", id, why);
+  });
+  int m = 0;
   clock.start(list[m++], update->ntimestep, update->dt);
   last_step = static_cast<bigint>(list[m++]);
   cycle = static_cast<bigint>(list[m++]);

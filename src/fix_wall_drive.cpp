@@ -243,15 +243,10 @@ void FixWallDrive::write_restart(FILE *fp)
 // them: origins of another group or dimension would move the atoms
 void FixWallDrive::restart(char *buf)
 {
-  const auto args = restart_args();
-  const double *list = reinterpret_cast<double *>(buf);
-  const std::string why = args.mismatch(list);
-  if (!why.empty())
-    error->all(FLERR,
-               "Fix wall/drive {}: {}; the stored drive belongs to that definition: define it "
-               "as before to continue, or give the fix another ID to start a fresh drive",
-               id, why);
-  clock.start(list[args.size()], update->ntimestep, update->dt);
+  const double *state = granwave::restart_state(restart_args(), buf, "drive", [&](auto why) {
+    error->all(FLERR, "Fix wall/drive {}: {}", id, why);
+  });
+  clock.start(state[0], update->ntimestep, update->dt);
   // the restarted atoms sit where the drive had put them
   u_imposed = granwave::drive_state(shape, amplitude, omega, drive_time()).d[0];
 }

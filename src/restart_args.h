@@ -131,6 +131,21 @@ class RestartArgs {
   }
 };
 
+// The state that follows the head of a restart record; when the head does
+// not match args, stop(why) with what differs and what to do, as one line:
+// "frequency: restart file 100, this command 200; the stored sums ...".
+template <class Stop>
+const double *restart_state(const RestartArgs &args, const char *buf, const std::string &what,
+                            Stop stop)
+{
+  const double *list = reinterpret_cast<const double *>(buf);
+  const std::string why = args.mismatch(list);
+  if (!why.empty())
+    stop(why + "; the restart file holds the " + what + " of that definition: define it as " +
+         "before to continue, or give the fix another ID to start afresh");
+  return list + args.size();
+}
+
 }    // namespace granwave
 
 #endif

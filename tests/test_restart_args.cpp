@@ -89,3 +89,21 @@ TEST(RestartArgs, TextHashIsExactInADouble)
   EXPECT_NE(h, text_hash("f_integ2"));
   EXPECT_EQ(h, text_hash(std::string("f_") + "integ"));
 }
+
+TEST(RestartArgs, StateFollowsTheHeadOrStopsWithTheRemedy)
+{
+  const auto args = RestartArgs().number("frequency", 100);
+  std::vector<double> record = args.encode();
+  record.push_back(0.25);    // the state: a clock time
+  std::string stopped;
+  const double *state = restart_state(args, reinterpret_cast<const char *>(record.data()), "sums",
+                                      [&](const std::string &why) { stopped = why; });
+  EXPECT_EQ(stopped, "");
+  EXPECT_EQ(state[0], 0.25);
+  restart_state(RestartArgs().number("frequency", 200),
+                reinterpret_cast<const char *>(record.data()), "sums",
+                [&](const std::string &why) { stopped = why; });
+  EXPECT_EQ(stopped, "frequency: restart file 100, this command 200; the restart file holds the "
+                     "sums of that definition: define it as before to continue, or give the fix "
+                     "another ID to start afresh");
+}
