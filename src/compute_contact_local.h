@@ -4,6 +4,12 @@
    (Melin, PRE 49, 2353 (1994), Fig. 1). See doc/compute_contact_local.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(contact/local,ComputeContactLocal);
+// clang-format on
+#else
+
 #ifndef LMP_COMPUTE_CONTACT_LOCAL_H
 #define LMP_COMPUTE_CONTACT_LOCAL_H
 
@@ -32,4 +38,5 @@ class ComputeContactLocal : public Compute {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

@@ -4,6 +4,12 @@
    (Melin, PRE 49, 2353 (1994), Sec. III). See doc/compute_wave_front.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(wave/front,ComputeWaveFront);
+// clang-format on
+#else
+
 #ifndef LMP_COMPUTE_WAVE_FRONT_H
 #define LMP_COMPUTE_WAVE_FRONT_H
 
@@ -41,4 +47,5 @@ class ComputeWaveFront : public Compute {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

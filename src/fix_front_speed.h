@@ -4,6 +4,12 @@
    See doc/fix_front_speed.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(front/speed,FixFrontSpeed);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_FRONT_SPEED_H
 #define LMP_FIX_FRONT_SPEED_H
 
@@ -42,4 +48,5 @@ class FixFrontSpeed : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

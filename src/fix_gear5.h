@@ -3,6 +3,12 @@
    with per-group constrained components. See doc/fix_gear5.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(gear5,FixGear5);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_GEAR5_H
 #define LMP_FIX_GEAR5_H
 
@@ -99,4 +105,5 @@ class FixGear5 : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

@@ -5,6 +5,12 @@
    See doc/fix_lockin.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(lockin,FixLockin);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_LOCKIN_H
 #define LMP_FIX_LOCKIN_H
 
@@ -71,4 +77,5 @@ class FixLockin : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

@@ -4,6 +4,12 @@
    is the source of the pulse and of the 100 Hz drive).
 ------------------------------------------------------------------------- */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/drive,FixWallDrive);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_WALL_DRIVE_H
 #define LMP_FIX_WALL_DRIVE_H
 
@@ -69,4 +75,5 @@ class FixWallDrive : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

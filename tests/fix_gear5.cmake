@@ -1,8 +1,8 @@
 # fix gear5: kernel orders, in-LAMMPS physics, constraints, restart, MPI,
 # bad input.
-granwave_kernel_test(gear5_kernel_test gear5_kernel_test.cpp)
-granwave_lammps_test(fix_gear5_test fix_gear5_test.cpp)
-granwave_lammps_test_np2(fix_gear5_test)
+granwave_kernel_test(test_gear5_kernel test_gear5_kernel.cpp)
+granwave_lammps_test(test_fix_gear5 test_fix_gear5.cpp)
+granwave_lammps_test_np2(test_fix_gear5)
 add_test(NAME fix_gear5_scene_restart_sort_mpi
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gear5_scene.py ${GRANWAVE_LMP}
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_scene.lmp ${GRANWAVE_MPIRUN})
