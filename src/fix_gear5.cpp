@@ -13,7 +13,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_wall_drive.h"
 #include "force.h"
 #include "group.h"
 #include "group_overlap.h"
@@ -133,15 +132,11 @@ void FixGear5::init()
                  id, other->id, other->style, n);
   }
 
-  // components moved by fix wall/drive are neither integrated nor put at
-  // rest here, whatever the order in which the fixes were defined
+  // the prescribers of this run (fix wall/drive) hold their components
+  // again from their setup_pre_exchange(), after every fix's init()
   for (int d = 0; d < 3; d++) {
     prescribed_bits[d] = 0;
-    for (int m = 0; m < modify->nfix; m++) {
-      auto drive = dynamic_cast<FixWallDrive *>(modify->fix[m]);
-      if (drive && drive->driven_dim() == d) prescribed_bits[d] |= drive->groupbit;
-    }
-    held_bits[d] = constrained_bits[d] | prescribed_bits[d];
+    held_bits[d] = constrained_bits[d];
   }
 
   gravity = nullptr;
@@ -536,6 +531,14 @@ __attribute__((target("avx2"))) int FixGear5::pass_pairs(const Sweep &sweep)
   return i;
 }
 #endif
+
+/* ---------------------------------------------------------------------- */
+
+void FixGear5::hold(int dim, int groupbit)
+{
+  prescribed_bits[dim] |= groupbit;
+  held_bits[dim] = constrained_bits[dim] | prescribed_bits[dim];
+}
 
 /* ---------------------------------------------------------------------- */
 

@@ -14,12 +14,13 @@ FixStyle(gear5,FixGear5);
 
 #include "fix.h"
 #include "gear5_kernel.h"
+#include "prescribed_motion.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
 
-class FixGear5 : public Fix {
+class FixGear5 : public Fix, public granwave::PrescribedMotion {
  public:
   FixGear5(class LAMMPS *, int, char **);
   ~FixGear5() override;
@@ -41,16 +42,10 @@ class FixGear5 : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
-  // For fixes that prescribe motion (fix wall/drive), local atom i, dim 0 ..
-  // dimension - 1. Overwrites the stored unscaled derivatives of one
-  // component: a = x'', b = x''', c = x'''', d = x^(5). Call from setup() or
-  // later (an atom not yet initialised is first initialised from its current
-  // force).
-  void prescribe(int i, int dim, double a, double b, double c, double d);
-  // Forget the derivative history of every atom (after a discontinuity of
-  // the state, e.g. a step of fix wall/drive): each starts again from a =
-  // f/m and zero higher derivatives at its next set-up or step.
-  void reset_history();
+  // what fix wall/drive tells the integrator (prescribed_motion.h)
+  void hold(int dim, int groupbit) override;
+  void prescribe(int i, int dim, double a, double b, double c, double d) override;
+  void reset_history() override;
   // Stored derivative x^(order) of local atom i, dim 0 .. dimension - 1,
   // order 2..5.
   double derivative(int i, int dim, int order) const;
@@ -71,7 +66,7 @@ class FixGear5 : public Fix {
   double c0;
   granwave::Gear5Coeffs coeffs;
   int constrained_bits[3];    // OR of the group bits constraining x, y, z
-  int prescribed_bits[3];     // OR of the group bits fix wall/drive moves in x, y, z
+  int prescribed_bits[3];     // OR of the group bits held by prescribers in x, y, z, this run
   int held_bits[3];           // not integrated: constrained or prescribed
 
   // keyword gravity: the acceleration of a fix gravity (defined with its

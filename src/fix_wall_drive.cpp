@@ -8,7 +8,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_gear5.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -118,7 +117,8 @@ void FixWallDrive::init()
   clock.anchor(update->ntimestep, update->dt);
   gears.clear();
   for (int m = 0; m < modify->nfix; m++)
-    if (auto gear = dynamic_cast<FixGear5 *>(modify->fix[m])) gears.push_back(gear);
+    if (auto gear = dynamic_cast<granwave::PrescribedMotion *>(modify->fix[m]))
+      gears.push_back(gear);
 }
 
 void FixWallDrive::reset_dt()
@@ -182,11 +182,13 @@ void FixWallDrive::pre_neighbor()
 
 /* ----------------------------------------------------------------------
    before the set-up neighbor build, so forces of step 0 see the wall at
-   u(t): a step is in place from the start of the run
+   u(t): a step is in place from the start of the run. Every fix's init()
+   is done by now: the integrators learn which components are held
 ------------------------------------------------------------------------- */
 
 void FixWallDrive::setup_pre_exchange()
 {
+  for (auto gear : gears) gear->hold(dim, groupbit);
   find_members();
   u_before_setup = u_imposed;
   impose(drive_time(), false);

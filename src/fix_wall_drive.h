@@ -14,6 +14,7 @@ FixStyle(wall/drive,FixWallDrive);
 #define LMP_FIX_WALL_DRIVE_H
 
 #include "fix.h"
+#include "prescribed_motion.h"
 #include "restart_args.h"
 #include "step_clock.h"
 #include "wall_drive_kernel.h"
@@ -63,7 +64,7 @@ class FixWallDrive : public Fix {
   double *xorigin;                // per-atom reference position x0 of component dim
   double u_imposed;               // displacement u last imposed on the atoms
   double u_before_setup;          // u_imposed before the latest set-up
-  std::vector<class FixGear5 *> gears;    // integrators whose stored derivatives follow u(t)
+  std::vector<granwave::PrescribedMotion *> gears;    // integrators whose stored derivatives follow u(t)
   std::vector<int> members;    // local indices of the group's atoms, until atoms move between
                                // procs or are sorted (at the next neighbor build)
 

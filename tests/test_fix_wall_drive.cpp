@@ -203,3 +203,20 @@ TEST_F(LammpsTest, Gear5FollowsTheDriveInAnyOrder)
     EXPECT_EQ(other.v, ref.v) << fixes;
   }
 }
+
+TEST_F(LammpsTest, Gear5IntegratesTheWallAgainAfterUnfix)
+{
+  // the drive holds its component for the runs it exists in, no longer
+  const auto driven = run_with_gear5(lmp, "fix gear all gear5\nfix drive left wall/drive x step 1e-5");
+  granwave_test::commands(lmp, "unfix drive\nrun 200");
+  const auto x = gather(lmp, "x");
+  int nwall = 0, moved = 0;
+  for (size_t i = 0; i < driven.x0.size(); i += 3)
+    if (driven.x0[i] < 0.0003) {
+      ++nwall;
+      EXPECT_EQ(driven.x[i], driven.x0[i] + 1e-5);
+      moved += x[i] != driven.x[i];
+    }
+  EXPECT_GT(nwall, 3);
+  EXPECT_EQ(moved, nwall);
+}
