@@ -14,12 +14,9 @@
 #include "pair_hertz_lattice.h"
 
 #include "atom.h"
-#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
-#include "modify.h"
-#include "pair.h"
 #include "update.h"
 
 #include <cmath>
@@ -29,7 +26,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeContactLocal::ComputeContactLocal(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), bonds(nullptr), Y(nullptr), nmax(0), array(nullptr)
+    Compute(lmp, narg, arg), pair(nullptr), nmax(0), array(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal compute contact/local command: no arguments expected");
   local_flag = 1;
@@ -48,38 +45,24 @@ ComputeContactLocal::~ComputeContactLocal()
 
 void ComputeContactLocal::init()
 {
-  auto pair = dynamic_cast<PairHertzLattice *>(force->pair_match("hertz/lattice", 1));
+  pair = dynamic_cast<PairHertzLattice *>(force->pair_match("hertz/lattice", 1));
   if (!pair) error->all(FLERR, "Compute contact/local requires pair_style hertz/lattice");
-  int dim;
-  Y = static_cast<double **>(pair->extract("Y", dim));
-  if (!Y || dim != 2) error->all(FLERR, "Compute contact/local: pair hertz/lattice has no Y");
-  const int ifix = modify->find_fix(PairHertzLattice::FIX_ID);
-  bonds = ifix >= 0 ? dynamic_cast<FixLatticeBonds *>(modify->fix[ifix]) : nullptr;
-  if (!bonds) error->all(FLERR, "Compute contact/local: pair hertz/lattice has no bond topology");
+  if (!pair->topology())
+    error->all(FLERR, "Compute contact/local: pair hertz/lattice has no bond topology");
 }
 
 /* ----------------------------------------------------------------------
    visit(i, j, jtag) for every bond this proc lists: i owned, tag[i] < jtag,
-   j the image of the partner closest to i, both atoms in the group. A
-   partner that is not even a ghost here is beyond the ghost cutoff, so the
-   bond is open by more than the cutoff and is not listed.
+   j the image of the partner closest to i, both atoms in the group
 ------------------------------------------------------------------------- */
 
 template <class Visit> void ComputeContactLocal::for_each_bond(Visit visit)
 {
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    for (int n = 0; n < bonds->npartner[i]; n++) {
-      const tagint jtag = bonds->partner[i][n];
-      if (jtag < tag[i]) continue;
-      int j = atom->map(jtag);
-      if (j < 0) continue;
-      j = domain->closest_image(i, j);
-      if (mask[j] & groupbit) visit(i, j, jtag);
-    }
-  }
+  pair->topology()->for_each_partner([&](int i, int j, tagint jtag) {
+    if (tag[i] < jtag && (mask[i] & groupbit) && (mask[j] & groupbit)) visit(i, j, jtag);
+  });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -87,7 +70,7 @@ template <class Visit> void ComputeContactLocal::for_each_bond(Visit visit)
 void ComputeContactLocal::compute_local()
 {
   invoked_local = update->ntimestep;
-  if (!bonds->built)
+  if (!pair->topology()->built)
     error->all(FLERR, "Compute contact/local: the bond topology is frozen at the first run; "
                       "use run 0 before the first output");
 
@@ -103,7 +86,6 @@ void ComputeContactLocal::compute_local()
 
   double **x = atom->x;
   const double *radius = atom->radius;
-  const int *type = atom->type;
   const tagint *tag = atom->tag;
   int m = 0;
   for_each_bond([&](int i, int j, tagint jtag) {
@@ -111,7 +93,6 @@ void ComputeContactLocal::compute_local()
     const double dy = x[j][1] - x[i][1];
     const double dz = x[j][2] - x[i][2];
     const double d = radius[i] + radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double g = granwave::hertz_stiffness(Y[type[i]][type[j]], radius[i], radius[j]);
     // direction of the bond line in the xy plane, in [0, 180) degrees
     double angle = std::atan2(dy, dx) * 180.0 / M_PI;
     if (angle < 0.0) angle += 180.0;
@@ -120,7 +101,7 @@ void ComputeContactLocal::compute_local()
     row[0] = static_cast<double>(tag[i]);
     row[1] = static_cast<double>(jtag);
     row[2] = d;
-    row[3] = granwave::hertz_force(g, d);
+    row[3] = granwave::hertz_force(pair->bond_law(i, j).g, d);
     row[4] = angle;
   });
 }

@@ -28,9 +28,8 @@ class ComputeContactLocal : public Compute {
   double memory_usage() override;
 
  private:
-  class FixLatticeBonds *bonds;
-  double **Y;            // the pair's Hertz constants per type pair
-  int nmax;              // rows allocated in array
+  class PairHertzLattice *pair;    // the force law and the topology
+  int nmax;                        // rows allocated in array
   double **array;
 
   template <class Visit> void for_each_bond(Visit visit);

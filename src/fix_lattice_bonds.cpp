@@ -1,14 +1,17 @@
 /* ----------------------------------------------------------------------
-   granwave: per-atom frozen bond topology for pair_style hertz/lattice
+   granwave: the frozen bond topology of pair_style hertz/lattice
 ------------------------------------------------------------------------- */
 
 #include "fix_lattice_bonds.h"
 
+#include "cell_list.h"
+#include "restart_args.h"
+
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "memory.h"
-#include "restart_args.h"
 
 #include <algorithm>
 
@@ -81,6 +84,84 @@ void FixLatticeBonds::restart(char *buf)
   built = state > 0.0 ? 1 : 0;
   const int slots = static_cast<int>(state) - 1;
   set_slots(state == 1.0 ? MAXPARTNER : std::max(slots, 0));
+}
+
+/* ----------------------------------------------------------------------
+   each atom stores the IDs of all its partners, in as many slots per atom
+   as the most partners of any atom. A first pass counts them, a second
+   stores them, in the order in which their first image is visited.
+------------------------------------------------------------------------- */
+
+void FixLatticeBonds::freeze(double tolerance_frozen, double maxrad)
+{
+  const tagint *tag = atom->tag;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double factor = 1.0 + tolerance_frozen;
+  const double cut = 2.0 * factor * maxrad;
+  // periodic images of i itself are no bond
+  auto within_reach = [&](int i, int j, double rsq) {
+    const double reach = factor * (radius[i] + radius[j]);
+    return rsq < reach * reach && tag[j] != tag[i];
+  };
+
+  // count each partner once, at its image closest to i
+  for (int i = 0; i < nlocal; ++i) npartner[i] = 0;
+  granwave::for_each_close_pair(atom->x, nlocal, nall, cut, [&](int i, int j, double rsq) {
+    if (within_reach(i, j, rsq) && domain->closest_image(i, atom->map(tag[j])) == j)
+      ++npartner[i];
+  });
+  int most = 0;
+  bigint nends = 0;
+  for (int i = 0; i < nlocal; ++i) {
+    most = std::max(most, npartner[i]);
+    nends += npartner[i];
+    npartner[i] = 0;
+  }
+  int most_all;
+  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
+  if (most_all > MAXPARTNER)
+    error->all(FLERR,
+               "Pair hertz/lattice: an atom has more than {} partners within tolerance {}; "
+               "reduce the tolerance",
+               MAXPARTNER, tolerance_frozen);
+  set_slots(most_all);
+
+  // a second image of a partner is no new bond
+  granwave::for_each_close_pair(atom->x, nlocal, nall, cut, [&](int i, int j, double rsq) {
+    if (within_reach(i, j, rsq) && !has_partner(i, tag[j])) partner[i][npartner[i]++] = tag[j];
+  });
+
+  bigint nends_all;
+  MPI_Allreduce(&nends, &nends_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Pair hertz/lattice: froze {} bonds (tolerance {})\n", nends_all / 2,
+                   tolerance_frozen);
+  built = 1;
+  tolerance = tolerance_frozen;
+}
+
+/* ----------------------------------------------------------------------
+   each pair counted once, by the owner of the lower ID
+------------------------------------------------------------------------- */
+
+bigint FixLatticeBonds::unbonded_contacts(double maxrad) const
+{
+  const tagint *tag = atom->tag;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  bigint count = 0;
+  granwave::for_each_close_pair(atom->x, nlocal, nlocal + atom->nghost, 2.0 * maxrad,
+                                [&](int i, int j, double rsq) {
+                                  const double radsum = radius[i] + radius[j];
+                                  if (tag[i] < tag[j] && rsq < radsum * radsum &&
+                                      !has_partner(i, tag[j]))
+                                    ++count;
+                                });
+  bigint count_all;
+  MPI_Allreduce(&count, &count_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return count_all;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -1,8 +1,11 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   granwave: per-atom storage of a frozen bond topology (partner atom IDs)
-   for pair_style hertz/lattice. Internal fix, created by the pair style.
-   The partner lists migrate with their atoms, follow atom sorting and are
-   written to restart files, like fix NEIGH_HISTORY does for pair granular.
+   granwave: the frozen bond topology of pair_style hertz/lattice, its one
+   owner. Internal fix, created by the pair style. It freezes the bonds
+   (partner atom IDs per atom), checks for contacts outside them, and is
+   the one way to visit a bead's bonds (pair, contact summary, compute
+   contact/local). The partner lists migrate with their atoms, follow atom
+   sorting and are written to restart files, like fix NEIGH_HISTORY does
+   for pair granular.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -14,6 +17,8 @@ FixStyle(LATTICE_BONDS,FixLatticeBonds);
 #ifndef LMP_FIX_LATTICE_BONDS_H
 #define LMP_FIX_LATTICE_BONDS_H
 
+#include "atom.h"
+#include "domain.h"
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -40,6 +45,32 @@ class FixLatticeBonds : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
   double memory_usage() override;
+
+  // every pair with r < (1 + tolerance) (Ri + Rj) becomes a bond; maxrad
+  // is the largest radius of all atoms. Collective, once per system.
+  void freeze(double tolerance, double maxrad);
+  // touching pairs (r < Ri + Rj) that are not bonded, over all procs.
+  // Collective.
+  bigint unbonded_contacts(double maxrad) const;
+
+  // visit(j, jtag) for each partner jtag of owned atom i that is here as
+  // an owned or ghost atom, j its image closest to i. A partner that is
+  // not even a ghost here is farther than the ghost cutoff: an open bond.
+  template <class Visit> void for_each_partner_of(int i, Visit visit) const
+  {
+    for (int n = 0; n < npartner[i]; ++n) {
+      const tagint jtag = partner[i][n];
+      const int j = atom->map(jtag);
+      if (j >= 0) visit(domain->closest_image(i, j), jtag);
+    }
+  }
+  // visit(i, j, jtag) for the partners of every owned atom i: each bond is
+  // visited from both ends it has on this proc
+  template <class Visit> void for_each_partner(Visit visit) const
+  {
+    for (int i = 0; i < atom->nlocal; ++i)
+      for_each_partner_of(i, [&](int j, tagint jtag) { visit(i, j, jtag); });
+  }
 
   bool has_partner(int i, tagint jtag) const;
   // partner slots per atom, the same on all procs: 0 before the topology

@@ -24,6 +24,22 @@ inline double effective_mass(double mi, double mj)
   return mi * mj / (mi + mj);
 }
 
+// the constants of one bond's force law, from the pair coefficients of its
+// types and its atoms' radii and masses: the one place they are computed
+struct BondLaw {
+  double g;       // Y sqrt(Reff)
+  double meff;    // mi mj / (mi + mj)
+  double cn;      // gamma_n m_eff
+  double cs;      // gamma_s m_eff
+};
+
+inline BondLaw bond_law(double Y, double gamma_n, double gamma_s, double Ri, double Rj, double mi,
+                        double mj)
+{
+  const double meff = effective_mass(mi, mj);
+  return {hertz_stiffness(Y, Ri, Rj), meff, gamma_n * meff, gamma_s * meff};
+}
+
 // elastic force magnitude g d^1.5 and energy (2/5) g d^2.5 for overlap d > 0;
 // d*sqrt(d) instead of pow() keeps the hot loop cheap
 inline double hertz_force(double g, double d)

@@ -2,8 +2,9 @@
    granwave: pair_style hertz/lattice
    Hertz repulsion g d^1.5 plus normal and tangential viscous dissipation,
    acting only between the bonded partners found at the start of the first
-   run. The partner IDs live in the internal fix LATTICE_BONDS (migration,
-   sorting, restart); each step loops over a local list of index pairs.
+   run. The topology is owned by the internal fix LATTICE_BONDS (freezing,
+   checking, migration, sorting, restart); each step loops over a local
+   list of index pairs built from it.
 ------------------------------------------------------------------------- */
 
 #include "pair_hertz_lattice.h"
@@ -23,14 +24,11 @@
 #include "update.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
-using granwave::effective_mass;
 using granwave::hertz_contact;
 using granwave::hertz_energy;
-using granwave::hertz_stiffness;
 
 /* ---------------------------------------------------------------------- */
 
@@ -73,9 +71,10 @@ void PairHertzLattice::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   // the first force evaluation (setup of the first run) freezes the topology
-  if (!fix_bonds->built)
-    build_topology();
-  else if (check_every && update->ntimestep % check_every == 0)
+  if (!fix_bonds->built) {
+    fix_bonds->freeze(tolerance, maxrad);
+    bonds_ncalls = -1;
+  } else if (check_every && update->ntimestep % check_every == 0)
     check_unbonded();
 
   if (neighbor->ncalls != bonds_ncalls) build_bond_list();
@@ -157,150 +156,17 @@ template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void PairHertzLattice:
 }
 
 /* ----------------------------------------------------------------------
-   visit every pair (i owned, j owned or ghost, j != i) closer than cut,
-   binning owned + ghost atoms into cells of at least cut. Both owned
-   atoms of a pair visit it, so each proc sees all partners of its atoms.
-------------------------------------------------------------------------- */
-
-template <class Visit> void PairHertzLattice::for_each_close_pair(double cut, Visit visit)
-{
-  double **x = atom->x;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  if (nlocal == 0 || cut <= 0.0) return;
-
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = x[0][k];
-  for (int i = 1; i < nall; ++i)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], x[i][k]);
-      hi[k] = std::max(hi[k], x[i][k]);
-    }
-
-  // bins at least cut wide; a flat extent (z in 2D) is a single bin
-  int nbin[3];
-  double binv[3];
-  for (int k = 0; k < 3; ++k) {
-    nbin[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cut));
-    binv[k] = nbin[k] > 1 ? nbin[k] / (hi[k] - lo[k]) : 0.0;
-  }
-  auto bin_of = [&](int i, int k) {
-    return std::min(nbin[k] - 1, static_cast<int>((x[i][k] - lo[k]) * binv[k]));
-  };
-
-  // linked lists of the atoms in each bin
-  std::vector<int> head(static_cast<size_t>(nbin[0]) * nbin[1] * nbin[2], -1);
-  std::vector<int> next(nall);
-  std::vector<int> ibin(nall);
-  for (int i = nall - 1; i >= 0; --i) {
-    const int b = (bin_of(i, 2) * nbin[1] + bin_of(i, 1)) * nbin[0] + bin_of(i, 0);
-    ibin[i] = b;
-    next[i] = head[b];
-    head[b] = i;
-  }
-
-  const double cutsq_visit = cut * cut;
-  for (int i = 0; i < nlocal; ++i) {
-    const int bx = ibin[i] % nbin[0];
-    const int by = (ibin[i] / nbin[0]) % nbin[1];
-    const int bz = ibin[i] / (nbin[0] * nbin[1]);
-    for (int cz = std::max(bz - 1, 0); cz <= std::min(bz + 1, nbin[2] - 1); ++cz)
-      for (int cy = std::max(by - 1, 0); cy <= std::min(by + 1, nbin[1] - 1); ++cy)
-        for (int cx = std::max(bx - 1, 0); cx <= std::min(bx + 1, nbin[0] - 1); ++cx)
-          for (int j = head[(cz * nbin[1] + cy) * nbin[0] + cx]; j >= 0; j = next[j]) {
-            if (j == i) continue;
-            const double dx = x[i][0] - x[j][0];
-            const double dy = x[i][1] - x[j][1];
-            const double dz = x[i][2] - x[j][2];
-            const double rsq = dx * dx + dy * dy + dz * dz;
-            if (rsq < cutsq_visit) visit(i, j, rsq);
-          }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   every pair with r < (1 + tolerance) (Ri + Rj) becomes a bond; each atom
-   stores the IDs of all its partners, in as many slots per atom as the
-   most partners of any atom. A first pass counts them, a second stores them.
-------------------------------------------------------------------------- */
-
-void PairHertzLattice::build_topology()
-{
-  const tagint *tag = atom->tag;
-  const double *radius = atom->radius;
-  const int nlocal = atom->nlocal;
-  int *npartner = fix_bonds->npartner;
-  const double factor = 1.0 + tolerance;
-  const double cut = 2.0 * factor * maxrad;
-  // periodic images of i itself are no bond
-  auto within_reach = [&](int i, int j, double rsq) {
-    const double reach = factor * (radius[i] + radius[j]);
-    return rsq < reach * reach && tag[j] != tag[i];
-  };
-
-  // count each partner once, at its image closest to i
-  for (int i = 0; i < nlocal; ++i) npartner[i] = 0;
-  for_each_close_pair(cut, [&](int i, int j, double rsq) {
-    if (within_reach(i, j, rsq) && domain->closest_image(i, atom->map(tag[j])) == j)
-      ++npartner[i];
-  });
-  int most = 0;
-  bigint nends = 0;
-  for (int i = 0; i < nlocal; ++i) {
-    most = std::max(most, npartner[i]);
-    nends += npartner[i];
-    npartner[i] = 0;
-  }
-  int most_all;
-  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
-  if (most_all > FixLatticeBonds::MAXPARTNER)
-    error->all(FLERR,
-               "Pair hertz/lattice: an atom has more than {} partners within tolerance {}; "
-               "reduce the tolerance",
-               FixLatticeBonds::MAXPARTNER, tolerance);
-  fix_bonds->set_slots(most_all);
-
-  // store them in the order in which their first image is visited; a
-  // second image of a partner is no new bond
-  tagint **partner = fix_bonds->partner;
-  for_each_close_pair(cut, [&](int i, int j, double rsq) {
-    if (within_reach(i, j, rsq) && !fix_bonds->has_partner(i, tag[j]))
-      partner[i][npartner[i]++] = tag[j];
-  });
-
-  bigint nends_all;
-  MPI_Allreduce(&nends, &nends_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (comm->me == 0)
-    utils::logmesg(lmp, "Pair hertz/lattice: froze {} bonds (tolerance {})\n", nends_all / 2,
-                   tolerance);
-
-  fix_bonds->built = 1;
-  fix_bonds->tolerance = tolerance;
-  bonds_ncalls = -1;
-}
-
-/* ----------------------------------------------------------------------
-   count touching pairs that are not bonded (each pair once, by the owner
-   of the lower ID)
+   touching pairs that are not bonded: a warning or an error
 ------------------------------------------------------------------------- */
 
 void PairHertzLattice::check_unbonded()
 {
-  const tagint *tag = atom->tag;
-  const double *radius = atom->radius;
-  bigint count = 0;
-  for_each_close_pair(2.0 * maxrad, [&](int i, int j, double rsq) {
-    const double radsum = radius[i] + radius[j];
-    if (tag[i] < tag[j] && rsq < radsum * radsum && !fix_bonds->has_partner(i, tag[j])) ++count;
-  });
-  bigint count_all;
-  MPI_Allreduce(&count, &count_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (count_all == 0) return;
-
+  const bigint count = fix_bonds->unbonded_contacts(maxrad);
+  if (count == 0) return;
   const std::string msg = fmt::format(
       "Pair hertz/lattice: {} non-bonded pairs in contact at step {}; the frozen topology "
       "no longer describes the packing",
-      count_all, update->ntimestep);
+      count, update->ntimestep);
   if (unbonded_error) error->all(FLERR, msg);
   if (comm->me == 0) error->warning(FLERR, msg);
 }
@@ -315,29 +181,19 @@ void PairHertzLattice::check_unbonded()
 void PairHertzLattice::build_bond_list()
 {
   const tagint *tag = atom->tag;
-  const int *type = atom->type;
   const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
   // every bond this proc computes, visited in list order
   auto for_each_bond = [&](auto visit) {
-    for (int i = 0; i < nlocal; ++i)
-      for (int n = 0; n < fix_bonds->npartner[i]; ++n) {
-        const tagint jtag = fix_bonds->partner[i][n];
-        int j = atom->map(jtag);
-        // a partner that is not even a ghost here is too far away to touch
-        if (j < 0) continue;
-        j = domain->closest_image(i, j);
-        if (tag[i] < jtag || (!newton_pair && j >= nlocal)) visit(i, j);
-      }
+    fix_bonds->for_each_partner([&](int i, int j, tagint jtag) {
+      if (tag[i] < jtag || (!newton_pair && j >= nlocal)) visit(i, j);
+    });
   };
   auto constants = [&](const granwave::BondIndex &b) {
-    const int itype = type[b.i], jtype = type[b.j];
-    const double meff = effective_mass(rmass[b.i], rmass[b.j]);
-    return granwave::BondConstants{hertz_stiffness(Y[itype][jtype], radius[b.i], radius[b.j]),
-                                   gamma_n[itype][jtype] * meff, gamma_s[itype][jtype] * meff};
+    const granwave::BondLaw law = bond_law(b.i, b.j);
+    return granwave::BondConstants{law.g, law.cn, law.cs};
   };
 
   // counted first and allocated once: no transient copies at the peak
@@ -569,7 +425,7 @@ void PairHertzLattice::read_restart_settings(FILE *fp)
    the full force on i (fx, fy, fz); zero for non-bonded pairs
 ------------------------------------------------------------------------- */
 
-double PairHertzLattice::single(int i, int j, int itype, int jtype, double rsq,
+double PairHertzLattice::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq,
                                 double /*factor_coul*/, double /*factor_lj*/, double &fforce)
 {
   fforce = 0.0;
@@ -581,14 +437,12 @@ double PairHertzLattice::single(int i, int j, int itype, int jtype, double rsq,
   const double *radius = atom->radius;
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-  const double meff = effective_mass(atom->rmass[i], atom->rmass[j]);
-  const double g = hertz_stiffness(Y[itype][jtype], radius[i], radius[j]);
-  const double d = hertz_contact<true>(del, rsq, radius[i] + radius[j], g,
-                                       gamma_n[itype][jtype] * meff,
-                                       gamma_s[itype][jtype] * meff, vij, svector);
+  const granwave::BondLaw b = bond_law(i, j);
+  const double d = hertz_contact<true>(del, rsq, radius[i] + radius[j], b.g, b.cn, b.cs, vij,
+                                       svector);
   if (d == 0.0) return 0.0;
   fforce = (svector[0] * del[0] + svector[1] * del[1] + svector[2] * del[2]) / rsq;
-  return hertz_energy(g, d);
+  return hertz_energy(b.g, d);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -12,9 +12,11 @@ PairStyle(hertz/lattice,PairHertzLattice);
 #ifndef LMP_PAIR_HERTZ_LATTICE_H
 #define LMP_PAIR_HERTZ_LATTICE_H
 
+#include "atom.h"
 #include "pair.h"
 
 #include "hertz_bonds.h"
+#include "hertz_kernel.h"
 
 #include <vector>
 
@@ -39,6 +41,16 @@ class PairHertzLattice : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
   void *extract(const char *, int &) override;
+
+  // the constants of the bond between local atoms i and j (hertz_kernel.h)
+  granwave::BondLaw bond_law(int i, int j) const
+  {
+    const int it = atom->type[i], jt = atom->type[j];
+    return granwave::bond_law(Y[it][jt], gamma_n[it][jt], gamma_s[it][jt], atom->radius[i],
+                              atom->radius[j], atom->rmass[i], atom->rmass[j]);
+  }
+  // the frozen topology (created at init_style)
+  class FixLatticeBonds *topology() const { return fix_bonds; }
 
   // State of the contacts of this proc's atoms, for the energy ledger and
   // the stability guard (src/pair_hertz_lattice_contacts.cpp). Sums count
@@ -78,10 +90,8 @@ class PairHertzLattice : public Pair {
   bigint bonds_ncalls;    // neighbor->ncalls when bonds was built
 
   void allocate();
-  void build_topology();
   void check_unbonded();
   void build_bond_list();
-  template <class Visit> void for_each_close_pair(double cut, Visit visit);
   template <int EVFLAG, int DAMP, int NEWTON_PAIR, int DIM> void eval();
 };
 

@@ -2,6 +2,7 @@
 # MPI and restart checks with the launcher, bad input.
 granwave_kernel_test(test_hertz_kernel test_hertz_kernel.cpp)
 granwave_kernel_test(test_hertz_bonds test_hertz_bonds.cpp)
+granwave_kernel_test(test_cell_list test_cell_list.cpp)
 if(TARGET granwave_avx2)
   target_link_libraries(test_hertz_bonds PRIVATE granwave_avx2)
 endif()

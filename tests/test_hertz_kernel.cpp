@@ -32,6 +32,16 @@ TEST(HertzKernel, StiffnessAndEffectiveMass)
   EXPECT_NEAR(effective_mass(1.0, 1e12), 1.0, 1e-12);
 }
 
+TEST(HertzKernel, BondLawOfTwoBeads)
+{
+  // R = 1 and 3, m = 1 and 3: Reff = 3/4, m_eff = 3/4
+  const BondLaw b = bond_law(2.0, 10.0, 4.0, 1.0, 3.0, 1.0, 3.0);
+  EXPECT_DOUBLE_EQ(b.g, 2.0 * std::sqrt(0.75));
+  EXPECT_DOUBLE_EQ(b.meff, 0.75);
+  EXPECT_DOUBLE_EQ(b.cn, 7.5);
+  EXPECT_DOUBLE_EQ(b.cs, 3.0);
+}
+
 TEST(HertzKernel, ForceIsMinusEnergyDerivative)
 {
   const double g = 7.3;
