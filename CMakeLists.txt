@@ -36,13 +36,14 @@ target_compile_definitions(granwave_styles PUBLIC
 target_compile_options(granwave_styles PUBLIC -include ${GRANWAVE_COMPAT})
 target_link_libraries(granwave_styles PUBLIC MPI::MPI_CXX fmt::fmt Eigen3::Eigen)
 
-# The four-bond loop of pair hertz/lattice, compiled for AVX2 and chosen at
-# run time on CPUs that have it; everything else stays baseline x86-64. Its
-# own object library: the translation unit sees no LAMMPS header, so no
-# AVX2 copy of a shared inline function can reach the rest of the build.
+# The four-bond loop of pair hertz/lattice and fix gear5's two-atom pass,
+# compiled for AVX2 and chosen at run time on CPUs that have it; everything
+# else stays baseline x86-64. Their own object library: the translation
+# units see no LAMMPS header, so no AVX2 copy of a shared inline function
+# can reach the rest of the build (ctest avx2_objects_self_contained).
 set(GRANWAVE_OBJECTS $<TARGET_OBJECTS:granwave_styles>)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  add_library(granwave_avx2 OBJECT src/hertz_bonds_avx2.cpp)
+  add_library(granwave_avx2 OBJECT src/hertz_bonds_avx2.cpp src/gear5_atoms_avx2.cpp)
   target_include_directories(granwave_avx2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(granwave_avx2 PUBLIC GRANWAVE_AVX2)
   target_compile_options(granwave_avx2 PRIVATE -mavx2)

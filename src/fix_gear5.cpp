@@ -9,6 +9,9 @@
 
 #include "fix_gear5.h"
 
+#include "gear5_atoms.h"
+#include "simd.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -18,7 +21,6 @@
 #include "group_overlap.h"
 #include "memory.h"
 #include "modify.h"
-#include "simd.h"
 #include "update.h"
 
 #include <cstring>
@@ -228,236 +230,49 @@ void FixGear5::setup(int /*vflag*/)
 
 void FixGear5::initialise(int i)
 {
-  const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-  const double fm = force->ftm2v * (1.0 / m);
-  const int *mask = atom->mask;
-  double **f = atom->f;
-  const double *g = gravity && (mask[i] & gravity->groupbit) ? gvec : nullptr;
-  double *row = state[i];
-  for (int d = 0; d < dimension; d++) {
-    const bool moves = !(mask[i] & held_bits[d]);
-    row[d] = moves ? fm * (g ? f[i][d] + m * g[d] : f[i][d]) : 0.0;
-  }
-  for (int k = dimension; k < nrow; k++) row[k] = 0.0;
-  initialised[i] = 1;
+  if (dimension == 2)
+    granwave::gear5_initialise<2>(sweep(), i);
+  else
+    granwave::gear5_initialise<3>(sweep(), i);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::initial_integrate(int /*vflag*/)
 {
+  using granwave::Gear5Stage;
   if (dimension == 2)
-    pass<2, PREDICT>();
+    pass<2, Gear5Stage::PREDICT>();
   else
-    pass<3, PREDICT>();
+    pass<3, Gear5Stage::PREDICT>();
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear5::final_integrate()
 {
+  using granwave::Gear5Stage;
   if (gravity_unchecked) check_gravity();
   if (dimension == 2) {
     if (gravity)
-      pass<2, CORRECT_GRAVITY>();
+      pass<2, Gear5Stage::CORRECT_GRAVITY>();
     else
-      pass<2, CORRECT>();
+      pass<2, Gear5Stage::CORRECT>();
   } else {
     if (gravity)
-      pass<3, CORRECT_GRAVITY>();
+      pass<3, Gear5Stage::CORRECT_GRAVITY>();
     else
-      pass<3, CORRECT>();
+      pass<3, Gear5Stage::CORRECT>();
   }
 }
 
 /* ----------------------------------------------------------------------
-   held components go through the same arithmetic with a zero increment,
-   so all components of an atom take one code path. In 2D, x and y are one
-   vector of two doubles (SSE2, part of x86-64) and, on CPUs with AVX2,
-   two atoms share one vector of four: the same operations lane by lane,
-   so the same results. Each atom's state is copied to local variables and
-   back, and the loop reads its constants from a local Sweep: the per-atom
-   arrays might alias anything else as far as the compiler knows, which
-   would force a reload after every store. In a row, a, x''', x'''', x^(5)
-   follow each other with DIM components each.
+   the constants of a pass, as a plain struct for gear5_atoms.h
 ------------------------------------------------------------------------- */
 
-namespace {
-using granwave::double2;
-using granwave::double4;
-// lane masks of double4 comparisons, and integer lanes of the same width
-typedef long long int64x4 __attribute__((vector_size(4 * sizeof(long long))));
-
-// P atoms of DIM components as N values of type T per derivative
-template <int DIM, int P> struct Pack;
-template <> struct Pack<3, 1> {
-  using T = double;
-  static constexpr int N = 3;
-  static void load(T *dst, const double *const *row, int col)
-  {
-    for (int l = 0; l < N; l++) dst[l] = row[0][col + l];
-  }
-  static void store(double *const *row, int col, const T *src)
-  {
-    for (int l = 0; l < N; l++) row[0][col + l] = src[l];
-  }
-  template <class F> static void lanes(F value, T *dst)
-  {
-    for (int l = 0; l < N; l++) dst[l] = value(0, l);
-  }
-};
-template <> struct Pack<2, 1> {
-  using T = double2;
-  static constexpr int N = 1;
-  static void load(T *dst, const double *const *row, int col)
-  {
-    memcpy(dst, row[0] + col, sizeof(T));
-  }
-  static void store(double *const *row, int col, const T *src)
-  {
-    memcpy(row[0] + col, src, sizeof(T));
-  }
-  template <class F> static void lanes(F value, T *dst) { dst[0] = T{value(0, 0), value(0, 1)}; }
-};
-template <> struct Pack<2, 2> {
-  using T = double4;
-  static constexpr int N = 1;
-  static void load(T *dst, const double *const *row, int col)
-  {
-    // (concatenating halves, not building lanes one by one: one 16-byte
-    // load and one insert per atom pair instead of split 8-byte loads)
-    double2 a, b;
-    memcpy(&a, row[0] + col, sizeof(a));
-    memcpy(&b, row[1] + col, sizeof(b));
-    dst[0] = __builtin_shufflevector(a, b, 0, 1, 2, 3);
-  }
-  static void store(double *const *row, int col, const T *src)
-  {
-    const double2 a = __builtin_shufflevector(src[0], src[0], 0, 1);
-    const double2 b = __builtin_shufflevector(src[0], src[0], 2, 3);
-    memcpy(row[0] + col, &a, sizeof(a));
-    memcpy(row[1] + col, &b, sizeof(b));
-  }
-  template <class F> static void lanes(F value, T *dst)
-  {
-    dst[0] = T{value(0, 0), value(0, 1), value(1, 0), value(1, 1)};
-  }
-};
-
-// 1 for the components that are integrated, 0 for the held ones (built in
-// registers: a vector load of values just stored one by one would stall
-// on store forwarding)
-template <int DIM, int P>
-inline void free_components(const int *mask, const int *held, const int *atom,
-                            typename Pack<DIM, P>::T *on)
+granwave::Gear5Sweep FixGear5::sweep() const
 {
-  Pack<DIM, P>::lanes([&](int p, int d) { return (mask[atom[p]] & held[d]) ? 0.0 : 1.0; }, on);
-}
-
-// the same for an atom pair in one AVX2 vector, as integer vector
-// operations (called only from the target("avx2") pass): the bits of 1.0
-// where no held bit is set
-template <>
-inline void free_components<2, 2>(const int *mask, const int *held, const int *atom, double4 *on)
-{
-  const int64x4 bits = {mask[atom[0]], mask[atom[0]], mask[atom[1]], mask[atom[1]]};
-  const int64x4 held_bits = {held[0], held[1], held[0], held[1]};
-  const int64x4 one = (int64x4) (double4{} + 1.0);
-  on[0] = (double4) (((bits & held_bits) == 0) & one);
-}
-
-// the weight m g of P atoms of mass m where they are in the group of
-// fix gravity (bit), else 0
-template <int DIM, int P>
-inline void weights(const int *mask, int bit, const int *atom, const double *m, const double *g,
-                    typename Pack<DIM, P>::T *weight)
-{
-  Pack<DIM, P>::lanes([&](int p, int d) { return (mask[atom[p]] & bit) ? m[p] * g[d] : 0.0; },
-                      weight);
-}
-
-template <>
-inline void weights<2, 2>(const int *mask, int bit, const int *atom, const double *m,
-                          const double *g, double4 *weight)
-{
-  const int64x4 bits = {mask[atom[0]], mask[atom[0]], mask[atom[1]], mask[atom[1]]};
-  const double4 mg = double4{m[0], m[0], m[1], m[1]} * double4{g[0], g[1], g[0], g[1]};
-  weight[0] = (double4) ((int64x4) mg & ((bits & bit) != 0));
-}
-}    // namespace
-
-struct FixGear5::Sweep {
-  double *x, *v;
-  const double *f;
-  double *state;
-  const int *initialised;
-  int nrow, gbit;
-  const int *mask, *type;
-  int held[3];
-  granwave::Gear5Coeffs c;
-  double ftm2v;
-  const double *rmass, *mass;
-  double g[3];    // CORRECT_GRAVITY: the acceleration of fix gravity, on group gravbit
-  int gravbit;
-};
-
-// one step of the predictor or the corrector for P atoms: the state is
-// loaded, advanced by the Gear kernel and stored back. The weight m g is
-// added to f as fix gravity adds it, so a_new has the same bits.
-template <int DIM, int P, FixGear5::Stage S>
-__attribute__((always_inline)) inline void FixGear5::step_atoms(const Sweep &s, const int *atom)
-{
-  using K = Pack<DIM, P>;
-  using T = typename K::T;
-  constexpr int N = K::N;
-  double *xr[P], *vr[P], *row[P];
-  const double *fr[P];    // corrector only: the force and the mass
-  double m[P];
-  for (int p = 0; p < P; p++) {
-    const int i = atom[p];
-    xr[p] = s.x + 3 * i;
-    vr[p] = s.v + 3 * i;
-    row[p] = s.state + s.nrow * i;
-    if constexpr (S != PREDICT) {
-      fr[p] = s.f + 3 * i;
-      m[p] = s.rmass ? s.rmass[i] : s.mass[s.type[i]];
-    }
-  }
-  T x[N], v[N], a[N], h[granwave::GEAR5_NHIGH][N], on[N], f[N], mv[N];
-  K::load(x, xr, 0);
-  K::load(v, vr, 0);
-  K::load(a, row, 0);
-  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::load(h[k], row, DIM * (k + 1));
-  if constexpr (S != PREDICT) {
-    K::load(f, fr, 0);
-    K::lanes([&](int p, int) { return m[p]; }, mv);
-  }
-  if constexpr (S == CORRECT_GRAVITY) {
-    T weight[N];
-    weights<DIM, P>(s.mask, s.gravbit, atom, m, s.g, weight);
-    for (int l = 0; l < N; l++) f[l] += weight[l];
-  }
-  free_components<DIM, P>(s.mask, s.held, atom, on);
-  if constexpr (S == PREDICT) {
-    for (int l = 0; l < N; l++)
-      granwave::gear5_predict<N>(s.c, x[l], v[l], a[l], &h[0][l], on[l]);
-  } else {
-    // one packed division serves the atoms of a vector
-    for (int l = 0; l < N; l++)
-      granwave::gear5_correct<N>(s.c, (s.ftm2v * (1.0 / mv[l])) * f[l], x[l], v[l], a[l],
-                                 &h[0][l], on[l]);
-  }
-  K::store(xr, 0, x);
-  K::store(vr, 0, v);
-  K::store(row, 0, a);
-  for (int k = 0; k < granwave::GEAR5_NHIGH; k++) K::store(row, DIM * (k + 1), h[k]);
-}
-
-/* ---------------------------------------------------------------------- */
-
-FixGear5::Sweep FixGear5::sweep() const
-{
-  Sweep s;
+  granwave::Gear5Sweep s;
   s.x = atom->x[0];
   s.v = atom->v[0];
   s.f = atom->f[0];
@@ -482,55 +297,22 @@ FixGear5::Sweep FixGear5::sweep() const
 }
 
 /* ----------------------------------------------------------------------
-   one pass over the atoms, the predictor or the corrector; atoms
-   created during the run (create_attribute) start at the predictor
+   one pass over the atoms, the predictor or the corrector (gear5_atoms.h);
+   atoms created during the run (create_attribute) start at the predictor.
+   In 2d on CPUs with AVX2, two atoms share one vector.
 ------------------------------------------------------------------------- */
 
-template <FixGear5::Stage S> inline bool FixGear5::ready(const Sweep &s, int i)
+template <int DIM, granwave::Gear5Stage S> void FixGear5::pass()
 {
-  if (!(s.mask[i] & s.gbit)) return false;
-  if (S == PREDICT && !s.initialised[i]) initialise(i);
-  return true;
-}
-
-template <int DIM, FixGear5::Stage S> void FixGear5::pass()
-{
-  const Sweep s = sweep();
+  const granwave::Gear5Sweep s = sweep();
   const int nlocal = atom->nlocal;
-  int i = 0;
+  int first = 0;
 #if defined(GRANWAVE_AVX2)
   if constexpr (DIM == 2)
-    if (avx2) i = pass_pairs<S>(s);
+    if (avx2) first = granwave::gear5_atom_pairs_2d_avx2(S, s, nlocal);
 #endif
-  for (; i < nlocal; i++)
-    if (ready<S>(s, i)) step_atoms<DIM, 1, S>(s, &i);
+  granwave::gear5_atoms<DIM, S>(s, first, nlocal);
 }
-
-#if defined(GRANWAVE_AVX2)
-/* ----------------------------------------------------------------------
-   2d, atoms i and i + 1 in one AVX2 vector when both are in the group;
-   returns the atoms done. The Sweep is copied so that it is a local the
-   calls to initialise() cannot touch (no reloads in the loop).
-------------------------------------------------------------------------- */
-
-template <FixGear5::Stage S>
-__attribute__((target("avx2"))) int FixGear5::pass_pairs(const Sweep &sweep)
-{
-  const Sweep s = sweep;
-  const int nlocal = atom->nlocal;
-  int i = 0;
-  for (; i + 1 < nlocal; i += 2) {
-    const int two[2] = {i, i + 1};
-    const bool in[2] = {ready<S>(s, i), ready<S>(s, i + 1)};
-    if (in[0] && in[1])
-      step_atoms<2, 2, S>(s, two);
-    else
-      for (int p = 0; p < 2; p++)
-        if (in[p]) step_atoms<2, 1, S>(s, two + p);
-  }
-  return i;
-}
-#endif
 
 /* ---------------------------------------------------------------------- */
 

@@ -13,7 +13,7 @@ FixStyle(gear5,FixGear5);
 #define LMP_FIX_GEAR5_H
 
 #include "fix.h"
-#include "gear5_kernel.h"
+#include "gear5_atoms.h"
 #include "prescribed_motion.h"
 
 #include <string>
@@ -83,19 +83,10 @@ class FixGear5 : public Fix, public granwave::PrescribedMotion {
   void initialise(int i);
   // column of x^(order) of component dim in a row, order 2..5
   int column(int dim, int order) const { return (order - 2) * dimension + dim; }
-  // constants of one pass over the atoms, as locals (fix_gear5.cpp)
-  struct Sweep;
-  Sweep sweep() const;
-  // a pass over the atoms: the predictor, or the corrector with or without
-  // the gravity of fix gravity
-  enum Stage { PREDICT, CORRECT, CORRECT_GRAVITY };
-  template <int DIM, Stage S> void pass();
+  // the constants of one pass over the atoms (gear5_atoms.h)
+  granwave::Gear5Sweep sweep() const;
+  template <int DIM, granwave::Gear5Stage S> void pass();
   int avx2;    // 1 if the CPU has AVX2: 2d passes take atoms in pairs
-  template <Stage S> int pass_pairs(const Sweep &);
-  // in the group, and initialised before the predictor
-  template <Stage S> bool ready(const Sweep &, int i);
-  // P atoms (1, or 2 in one AVX2 vector in 2d) starting at atom[0]
-  template <int DIM, int P, Stage S> static void step_atoms(const Sweep &, const int *atom);
 };
 
 }    // namespace LAMMPS_NS

@@ -2,8 +2,7 @@
    granwave: packed doubles for the hot loops (GCC vector extension).
    double2 is one SSE2 register, part of every x86-64 CPU, so kernels
    written with it need no -march flag; double4 (AVX) is used only in code
-   compiled for AVX2 (src/hertz_bonds_avx2.cpp, functions with
-   target("avx2")), called when the CPU has it. Each lane does the same
+   compiled for AVX2 (src/*_avx2.cpp), called when the CPU has it. Each lane does the same
    correctly rounded operations as scalar code (no FMA), so results are
    bitwise the same.
 ------------------------------------------------------------------------- */

@@ -1,6 +1,10 @@
 # fix gear5: kernel orders, in-LAMMPS physics, constraints, restart, MPI,
 # bad input.
 granwave_kernel_test(test_gear5_kernel test_gear5_kernel.cpp)
+granwave_kernel_test(test_gear5_atoms test_gear5_atoms.cpp)
+if(TARGET granwave_avx2)
+  target_link_libraries(test_gear5_atoms PRIVATE granwave_avx2)
+endif()
 granwave_lammps_test(test_fix_gear5 test_fix_gear5.cpp)
 granwave_lammps_test_np2(test_fix_gear5)
 add_test(NAME fix_gear5_scene_restart_sort_mpi
