@@ -7,7 +7,7 @@
    defined on a restarted system, LAMMPS hands it the stored state; the fix
    compares the stored arguments with its own and stops on the first that
    differs, because that state belongs to another definition.
-   LAMMPS-free, header-only (tests/test_restart_args.cpp).
+   LAMMPS-free, header-only (tests/unit/test_restart_args.cpp).
 ------------------------------------------------------------------------- */
 
 #ifndef GRANWAVE_RESTART_ARGS_H

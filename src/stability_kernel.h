@@ -14,7 +14,7 @@
    coefficients of a contact). For one contact between two free spheres the
    omega bound is exact: omega^2 = k / m_eff.
 
-   Stable time step (measured, tests/test_stability_kernel.cpp): the
+   Stable time step (measured, tests/unit/test_stability_kernel.cpp): the
    spectral radius of one step on x'' = -omega^2 x - 2 zeta omega x' stays
    <= 1 for omega dt below L(zeta); both limits, omega dt -> C_omega at
    zeta -> 0 and gamma dt -> C_gamma at zeta >> 1, are covered by

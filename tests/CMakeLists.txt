@@ -1,26 +1,35 @@
 # granwave test suite: GoogleTest binaries (kernels without LAMMPS, LAMMPS
 # in-process through its library API) and LAMMPS-deck tests run with the
-# launcher, serial and under mpirun.
+# launcher, serial and under mpirun. One module per style or area
+# (tests/<area>.cmake) lists all its tests; the files are arranged by kind:
+#   unit/    GoogleTest of the header-only kernels, no LAMMPS (test_*.cpp)
+#   lammps/  GoogleTest of the styles in an in-process LAMMPS (test_*.cpp)
+#   checks/  deck checkers run with the launcher (check_*.py, deckcheck.py)
+#            and the error runner (expect_error.sh)
+#   decks/   LAMMPS input decks of the tests
+#   data/    data and restart files the decks read
 
 set(GRANWAVE_LMP $<TARGET_FILE:lmp_granwave>)
 set(GRANWAVE_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
 find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
-# Kernel tests: header-only physics, no LAMMPS.
+# Kernel tests: header-only physics, no LAMMPS (unit/NAME.cpp).
 function(granwave_kernel_test name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} unit/${name}.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PRIVATE GTest::gtest_main Eigen3::Eigen)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
-# In-process LAMMPS tests (see lammps_fixture.h): every style registered.
-add_library(granwave_testlib OBJECT lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/plugin.cpp)
+# In-process LAMMPS tests (lammps/NAME.cpp, with lammps_fixture.h): every
+# style registered.
+add_library(granwave_testlib OBJECT lammps/lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/plugin.cpp)
+target_include_directories(granwave_testlib PUBLIC lammps)
 target_link_libraries(granwave_testlib PUBLIC granwave_styles LAMMPS::lammps GTest::gtest
                       ${CMAKE_DL_LIBS})
 
 function(granwave_lammps_test name)
-  add_executable(${name} ${ARGN} ${GRANWAVE_OBJECTS})
+  add_executable(${name} lammps/${name}.cpp ${GRANWAVE_OBJECTS})
   target_link_libraries(${name} PRIVATE granwave_testlib)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -33,39 +42,65 @@ function(granwave_lammps_test_np2 name)
                        PROCESSORS 2)
 endfunction()
 
-# Bad input: the deck must stop with an "ERROR:" line matching REGEX and a
-# non-zero exit, and must not crash (tests/expect_error.sh checks all three).
-# Each runs in its own build directory, so nothing is written into the source
-# tree; decks find tests/decks and inputs/ through -var decks and -var inputs.
-function(granwave_error_test name deck regex)
-  set(rundir ${CMAKE_CURRENT_BINARY_DIR}/runs/${name})
-  file(MAKE_DIRECTORY ${rundir})
-  add_test(NAME ${name}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${regex}" ${GRANWAVE_LMP}
-                   -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck} -log none
-                   -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks
-                   -var inputs ${PROJECT_SOURCE_DIR}/inputs ${ARGN})
-  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${rundir})
-endfunction()
-
-# A python checker (tests/check_*.py, using tests/deckcheck.py) that runs the
+# A python checker (checks/check_*.py, using checks/deckcheck.py) that runs the
 # launcher on decks, serial and on 2 ranks: deckcheck finds both through the
 # environment.
 function(granwave_deck_check name script)
-  add_test(NAME ${name} COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  add_test(NAME ${name} COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/${script} ${ARGN})
   set_tests_properties(${name} PROPERTIES PROCESSORS 2 ENVIRONMENT
     "GRANWAVE_LMP=$<TARGET_FILE:lmp_granwave>;GRANWAVE_MPIRUN=${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
 endfunction()
 
-# A table of bad-input cases for one deck: each case "name|value|regex" runs
-# DECK with -var VAR value as test PREFIX_name (see granwave_error_test).
-function(granwave_error_cases prefix deck var)
-  foreach(case ${ARGN})
-    string(REPLACE "|" ";" fields "${case}")
-    list(GET fields 0 name)
-    list(GET fields 1 value)
-    list(GET fields 2 regex)
-    granwave_error_test(${prefix}_${name} ${deck} "${regex}" -var ${var} "${value}")
+# Bad input, one table per deck: each case "name|regex|var=value|..." runs
+# decks/DECK (a path relative to decks/) with -var var value for each pair,
+# as test PREFIX_name. It must stop with an "ERROR:" line matching regex and
+# a non-zero exit, and must not crash (checks/expect_error.sh checks all
+# three). Each runs in its own build directory, so nothing is written into
+# the source tree; decks find decks/ (and data/ beside it) and inputs/
+# through -var decks and -var inputs. A regex may hold ';', no field may
+# hold '|'.
+function(granwave_error_cases prefix deck)
+  if(ARGC LESS 3)
+    message(FATAL_ERROR "granwave_error_cases(${prefix} ${deck}): no cases")
+  endif()
+  math(EXPR last "${ARGC} - 1")
+  foreach(k RANGE 2 ${last})
+    # fields one by one: a list would split the regex at its ';'
+    set(rest "${ARGV${k}}|")
+    set(fields_seen 0)
+    set(vars)
+    while(NOT rest STREQUAL "")
+      string(FIND "${rest}" "|" bar)
+      string(SUBSTRING "${rest}" 0 ${bar} field)
+      math(EXPR bar "${bar} + 1")
+      string(SUBSTRING "${rest}" ${bar} -1 rest)
+      if(fields_seen EQUAL 0)
+        set(name "${field}")
+      elseif(fields_seen EQUAL 1)
+        set(regex "${field}")
+      else()
+        string(FIND "${field}" "=" eq)
+        if(eq LESS 1)
+          message(FATAL_ERROR "${prefix}_${name}: '${field}' is not var=value")
+        endif()
+        string(SUBSTRING "${field}" 0 ${eq} var)
+        math(EXPR eq "${eq} + 1")
+        string(SUBSTRING "${field}" ${eq} -1 value)
+        list(APPEND vars -var ${var} "${value}")
+      endif()
+      math(EXPR fields_seen "${fields_seen} + 1")
+    endwhile()
+    if(fields_seen LESS 2)
+      message(FATAL_ERROR "${prefix}: case '${ARGV${k}}' needs name|regex")
+    endif()
+    set(rundir ${CMAKE_CURRENT_BINARY_DIR}/runs/${prefix}_${name})
+    file(MAKE_DIRECTORY ${rundir})
+    add_test(NAME ${prefix}_${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/expect_error.sh "${regex}" ${GRANWAVE_LMP}
+                     -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck} -log none
+                     -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks
+                     -var inputs ${PROJECT_SOURCE_DIR}/inputs ${vars})
+    set_tests_properties(${prefix}_${name} PROPERTIES WORKING_DIRECTORY ${rundir})
   endforeach()
 endfunction()
 

@@ -2,9 +2,9 @@
 # compute contact/local. Kernels, in-process physics (serial and np2),
 # launcher scene checks (front vs direct tracking, contacts of the
 # equilibrated packing, lock-in restart), bad input.
-granwave_kernel_test(test_lsq_kernel test_lsq_kernel.cpp)
+granwave_kernel_test(test_lsq_kernel)
 
-granwave_lammps_test(test_diagnostics test_diagnostics.cpp)
+granwave_lammps_test(test_diagnostics)
 granwave_lammps_test_np2(test_diagnostics)
 
 foreach(mode front contacts lockin)
@@ -12,44 +12,39 @@ foreach(mode front contacts lockin)
 endforeach()
 
 # bad input: one clear ERROR per case
-granwave_error_cases(diagnostics_error diagnostics_bad.lmp cmd
-    "front_no_pe|compute f all wave/front|expected c_ID of a per-atom energy"
-    "front_not_c|compute f all wave/front pe|pe is not c_ID"
-    "front_diameter|compute f all wave/front c_pe diameter -1|diameter must be > 0"
-    "front_static|compute f all wave/front c_pe static maybe|static maybe: must be yes or no"
-    "front_keyword|compute f all wave/front c_pe depth 1|unknown keyword depth"
-    "front_missing|compute f all wave/front c_pe diameter|missing value for diameter"
-    "front_empty|compute f nobody wave/front c_pe|group nobody is empty"
-    "front_no_compute|compute f all wave/front c_nope|compute nope does not exist"
-    "front_not_peratom|compute f all wave/front c_front|compute front does not compute a per-atom vector"
-    "speed_args|fix s all front/speed 10|expected N c_ID"
-    "speed_every|fix s all front/speed 0 c_front|N must be > 0"
-    "speed_not_c|fix s all front/speed 10 front|front is not c_ID"
-    "speed_no_compute|fix s all front/speed 10 c_nope|compute nope does not exist"
-    "speed_not_front|fix s all front/speed 10 c_pe|compute pe is not compute wave/front"
-    "speed_window|fix s all front/speed 10 c_front xwindow 1|xwindow needs XLO XHI"
-    "speed_window_order|fix s all front/speed 10 c_front xwindow 2 1|XLO must be < XHI"
-    "speed_keyword|fix s all front/speed 10 c_front twindow 0 1|unknown keyword twindow"
-    "lockin_args|fix l all lockin|expected FREQ"
-    "lockin_freq|fix l all lockin -5|FREQ must be > 0"
-    "lockin_number|fix l all lockin abc|Expected floating point"
-    "lockin_start|fix l all lockin 100 start -1|start must be >= 0"
-    "lockin_missing|fix l all lockin 100 start|missing value for start"
-    "lockin_accel|fix l all lockin 100 accel v_a|accel v_a: must be f_ID"
-    "lockin_no_fix|fix l all lockin 100 accel f_nope|fix nope does not exist"
-    "lockin_no_array|fix l all lockin 100 accel f_nve|fix nve has no per-atom array"
-    "lockin_period|fix l all lockin 2e4|shorter than two timesteps"
-    "lockin_keyword|fix l all lockin 100 phase 1|unknown keyword phase"
-    "contact_args|compute c all contact/local 1|no arguments expected")
-granwave_error_test(diagnostics_error_lockin_driven diagnostics_bad.lmp
-                    "3 of its atoms are driven by fix wall/drive d, and f/m is not their acceleration"
-                    -var pre "fix d three wall/drive x step 1e-7" -var cmd "fix l all lockin 100")
-granwave_error_test(diagnostics_error_contact_pair diagnostics_bad.lmp
-                    "requires pair_style hertz/lattice" -var cmd "compute c all contact/local"
-                    -var pairstyle "granular"
-                    -var paircoeff "* * hertz 1e8 0 tangential linear_nohistory 0 0")
+granwave_error_cases(diagnostics_error diagnostics_bad.lmp
+    "front_no_pe|expected c_ID of a per-atom energy|cmd=compute f all wave/front"
+    "front_not_c|pe is not c_ID|cmd=compute f all wave/front pe"
+    "front_diameter|diameter must be > 0|cmd=compute f all wave/front c_pe diameter -1"
+    "front_static|static maybe: must be yes or no|cmd=compute f all wave/front c_pe static maybe"
+    "front_keyword|unknown keyword depth|cmd=compute f all wave/front c_pe depth 1"
+    "front_missing|missing value for diameter|cmd=compute f all wave/front c_pe diameter"
+    "front_empty|group nobody is empty|cmd=compute f nobody wave/front c_pe"
+    "front_no_compute|compute nope does not exist|cmd=compute f all wave/front c_nope"
+    "front_not_peratom|compute front does not compute a per-atom vector|cmd=compute f all wave/front c_front"
+    "speed_args|expected N c_ID|cmd=fix s all front/speed 10"
+    "speed_every|N must be > 0|cmd=fix s all front/speed 0 c_front"
+    "speed_not_c|front is not c_ID|cmd=fix s all front/speed 10 front"
+    "speed_no_compute|compute nope does not exist|cmd=fix s all front/speed 10 c_nope"
+    "speed_not_front|compute pe is not compute wave/front|cmd=fix s all front/speed 10 c_pe"
+    "speed_window|xwindow needs XLO XHI|cmd=fix s all front/speed 10 c_front xwindow 1"
+    "speed_window_order|XLO must be < XHI|cmd=fix s all front/speed 10 c_front xwindow 2 1"
+    "speed_keyword|unknown keyword twindow|cmd=fix s all front/speed 10 c_front twindow 0 1"
+    "lockin_args|expected FREQ|cmd=fix l all lockin"
+    "lockin_freq|FREQ must be > 0|cmd=fix l all lockin -5"
+    "lockin_number|Expected floating point|cmd=fix l all lockin abc"
+    "lockin_start|start must be >= 0|cmd=fix l all lockin 100 start -1"
+    "lockin_missing|missing value for start|cmd=fix l all lockin 100 start"
+    "lockin_accel|accel v_a: must be f_ID|cmd=fix l all lockin 100 accel v_a"
+    "lockin_no_fix|fix nope does not exist|cmd=fix l all lockin 100 accel f_nope"
+    "lockin_no_array|fix nve has no per-atom array|cmd=fix l all lockin 100 accel f_nve"
+    "lockin_period|shorter than two timesteps|cmd=fix l all lockin 2e4"
+    "lockin_keyword|unknown keyword phase|cmd=fix l all lockin 100 phase 1"
+    "contact_args|no arguments expected|cmd=compute c all contact/local 1"
+    "lockin_driven|3 of its atoms are driven by fix wall/drive d, and f/m is not their acceleration|pre=fix d three wall/drive x step 1e-7|cmd=fix l all lockin 100"
+    "contact_pair|requires pair_style hertz/lattice|cmd=compute c all contact/local|pairstyle=granular|paircoeff=* * hertz 1e8 0 tangential linear_nohistory 0 0")
 
 # tools/front.py (the dump-based front of a pulse) on a planted front that
 # starts at step 5000, with the time step from the log
-add_test(NAME front_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_front_tool.py
+add_test(NAME front_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_front_tool.py
          ${PROJECT_SOURCE_DIR}/tools)

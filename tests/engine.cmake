@@ -7,7 +7,7 @@ granwave_deck_check(simd_paths_bitwise check_simd_paths.py ${PROJECT_SOURCE_DIR}
 # The AVX2 units define only their entry points and double4 code.
 if(TARGET granwave_avx2)
   add_test(NAME avx2_objects_self_contained
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_avx2_objects.sh
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_avx2_objects.sh
                    $<TARGET_OBJECTS:granwave_avx2>
            COMMAND_EXPAND_LISTS)
 endif()

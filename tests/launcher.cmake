@@ -1,20 +1,21 @@
 # lmp_granwave accepts lmp's flags and reproduces lmp on a stock deck.
 add_test(NAME launcher_matches_lmp
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_launcher.py ${GRANWAVE_LMP}
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_launcher.py ${GRANWAVE_LMP}
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp)
 add_test(NAME launcher_matches_lmp_np2
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_launcher.py ${GRANWAVE_LMP}
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_launcher.py ${GRANWAVE_LMP}
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp ${GRANWAVE_MPIRUN} -np 2)
 set_tests_properties(launcher_matches_lmp_np2 PROPERTIES PROCESSORS 2)
-granwave_error_test(launcher_plugin_missing_file plugin_missing.lmp "Open of plugin file")
+granwave_error_cases(launcher plugin_missing.lmp
+    "plugin_missing_file|Open of plugin file")
 granwave_deck_check(plugin_load_provides_styles check_plugin.py $<TARGET_FILE:granwaveplugin> ${PROJECT_SOURCE_DIR}/inputs)
 granwave_deck_check(launcher_styles_survive_clear check_clear.py ${PROJECT_SOURCE_DIR}/inputs)
 # a clear inside an included file is out of the launcher's reach: an ERROR
 # that names it, before the include runs (not "Unrecognized pair style")
-granwave_error_test(launcher_clear_in_include clear_in_include.lmp
-    "clear_then_scene.lmp: the clear in line 2 removes granwave's styles, which line 3 uses.*move the clear there")
+granwave_error_cases(launcher clear_in_include.lmp
+    "clear_in_include|clear_then_scene.lmp: the clear in line 2 removes granwave's styles, which line 3 uses.*move the clear there")
 add_test(NAME launcher_clear_in_include_np2
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "clear_then_scene.lmp: the clear in line 2"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/expect_error.sh "clear_then_scene.lmp: the clear in line 2"
                  ${GRANWAVE_MPIRUN} -np 2 ${GRANWAVE_LMP}
                  -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/clear_in_include.lmp -log none
                  -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks -var inputs ${PROJECT_SOURCE_DIR}/inputs)

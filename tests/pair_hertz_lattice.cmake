@@ -1,13 +1,13 @@
 # pair_style hertz/lattice: kernel, in-process physics and stock cross-checks,
 # MPI and restart checks with the launcher, bad input.
-granwave_kernel_test(test_hertz_kernel test_hertz_kernel.cpp)
-granwave_kernel_test(test_hertz_bonds test_hertz_bonds.cpp)
-granwave_kernel_test(test_cell_list test_cell_list.cpp)
+granwave_kernel_test(test_hertz_kernel)
+granwave_kernel_test(test_hertz_bonds)
+granwave_kernel_test(test_cell_list)
 if(TARGET granwave_avx2)
   target_link_libraries(test_hertz_bonds PRIVATE granwave_avx2)
 endif()
 
-granwave_lammps_test(test_pair_hertz_lattice test_pair_hertz_lattice.cpp)
+granwave_lammps_test(test_pair_hertz_lattice)
 target_compile_definitions(test_pair_hertz_lattice PRIVATE
                            GRANWAVE_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks")
 granwave_lammps_test_np2(test_pair_hertz_lattice)
@@ -15,40 +15,32 @@ granwave_lammps_test_np2(test_pair_hertz_lattice)
 # launcher runs: serial = np2, restart continuity and frozen topology
 foreach(mode mpi restart)
   add_test(NAME pair_hertz_lattice_${mode}
-           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_pair_hertz_lattice.py ${mode}
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_pair_hertz_lattice.py ${mode}
                    ${GRANWAVE_LMP} ${CMAKE_CURRENT_SOURCE_DIR}/decks ${GRANWAVE_MPIRUN})
   set_tests_properties(pair_hertz_lattice_${mode} PROPERTIES PROCESSORS 2)
 endforeach()
 
 # bad input, each a clear ERROR: the small deck with one index variable changed
-function(hertz_lattice_bad name regex)
-  granwave_error_test(pair_hertz_lattice_${name} hertz_lattice_bad.lmp "${regex}" ${ARGN})
-endfunction()
-hertz_lattice_bad(coeff_missing "Incorrect args for pair coeff" -var coeffs "* * 1e8 2e4")
-hertz_lattice_bad(coeff_extra "Incorrect args for pair coeff" -var coeffs "* * 1e8 2e4 1e4 1")
-hertz_lattice_bad(negative_Y "Y must be > 0" -var coeffs "* * -1e8 2e4 1e4")
-hertz_lattice_bad(negative_gamma_n "gamma_n, gamma_s must be >= 0" -var coeffs "* * 1e8 -2 1")
-hertz_lattice_bad(negative_gamma_s "gamma_n, gamma_s must be >= 0" -var coeffs "* * 1e8 2 -1")
-hertz_lattice_bad(unknown_keyword "Unknown pair_style hertz/lattice keyword: cutoff"
-                  -var pairopts "cutoff 1")
-hertz_lattice_bad(missing_value "missing value for tolerance" -var pairopts "tolerance")
-hertz_lattice_bad(negative_tolerance "tolerance -0.1: must be >= 0"
-                  -var pairopts "tolerance -0.1")
-hertz_lattice_bad(bad_tolerance "Expected floating point" -var pairopts "tolerance abc")
-hertz_lattice_bad(bad_unbonded "unbonded stop: must be warn or error"
-                  -var pairopts "unbonded stop")
-hertz_lattice_bad(negative_check "check -5: must be >= 0" -var pairopts "check -5")
-hertz_lattice_bad(atomic "requires atom attributes radius and rmass"
-                  -var atomstyle atomic -var attrs "mass 1 1.3e-6")
-hertz_lattice_bad(no_ghost_velocity "use comm_modify vel yes" -var ghostvel no)
-hertz_lattice_bad(no_atom_map "requires an atom map" -var atommap "atom_modify sort 0 0")
-hertz_lattice_bad(too_many_partners "more than 12 partners" -var pairopts "tolerance 1.5")
+granwave_error_cases(pair_hertz_lattice hertz_lattice_bad.lmp
+    "coeff_missing|Incorrect args for pair coeff|coeffs=* * 1e8 2e4"
+    "coeff_extra|Incorrect args for pair coeff|coeffs=* * 1e8 2e4 1e4 1"
+    "negative_Y|Y must be > 0|coeffs=* * -1e8 2e4 1e4"
+    "negative_gamma_n|gamma_n, gamma_s must be >= 0|coeffs=* * 1e8 -2 1"
+    "negative_gamma_s|gamma_n, gamma_s must be >= 0|coeffs=* * 1e8 2 -1"
+    "unknown_keyword|Unknown pair_style hertz/lattice keyword: cutoff|pairopts=cutoff 1"
+    "missing_value|missing value for tolerance|pairopts=tolerance"
+    "negative_tolerance|tolerance -0.1: must be >= 0|pairopts=tolerance -0.1"
+    "bad_tolerance|Expected floating point|pairopts=tolerance abc"
+    "bad_unbonded|unbonded stop: must be warn or error|pairopts=unbonded stop"
+    "negative_check|check -5: must be >= 0|pairopts=check -5"
+    "atomic|requires atom attributes radius and rmass|atomstyle=atomic|attrs=mass 1 1.3e-6"
+    "no_ghost_velocity|use comm_modify vel yes|ghostvel=no"
+    "no_atom_map|requires an atom map|atommap=atom_modify sort 0 0"
+    "too_many_partners|more than 12 partners|pairopts=tolerance 1.5")
 
 # the falling sphere of the test lattice touches an unbonded one at step 120
-granwave_error_test(pair_hertz_lattice_unbonded_error hertz_lattice_run.lmp
-                    "1 non-bonded pairs in contact at step 120"
-                    -var out unbonded_error -var n1 200
-                    -var pairopts "unbonded error check 10")
+granwave_error_cases(pair_hertz_lattice_unbonded hertz_lattice_run.lmp
+    "error|1 non-bonded pairs in contact at step 120|out=unbonded_error|n1=200|pairopts=unbonded error check 10")
 
 # another tolerance once the topology is frozen (same process, then after
 # read_restart): the bonds stay, with a WARNING each time; none for the same

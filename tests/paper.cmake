@@ -1,10 +1,10 @@
 # The paper pipeline (tools/paper) at its reduced `test` size: every scene
 # runs, the report and its figures are written, and numbers that the physics
-# fixes are checked (tests/check_paper.py).
+# fixes are checked (tests/checks/check_paper.py).
 granwave_deck_check(paper_pipeline check_paper.py ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(paper_pipeline PROPERTIES TIMEOUT 300)
 # The measures of Sec. IV on synthetic maps with planted answers (no LAMMPS run).
-add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_drive_analysis.py
+add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_drive_analysis.py
          ${PROJECT_SOURCE_DIR}/tools)
 
 # Every polydisperse construction of in.packing builds, settles and freezes
@@ -12,17 +12,15 @@ add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/chec
 granwave_deck_check(packing_constructions check_packings.py ${PROJECT_SOURCE_DIR}/inputs)
 
 # Bad construction options of inputs/in.packing: an ERROR line and exit 1.
-granwave_error_cases(packing_bad ../../inputs/in.packing construction
-  "construction|lattice|construction must be sites, spaced or deposit, not lattice")
-granwave_error_test(packing_bad_spacing ../../inputs/in.packing
-  "spacing must be at least 1" -var construction spaced -var spacing 0.99)
+granwave_error_cases(packing_bad ../../inputs/in.packing
+    "construction|construction must be sites, spaced or deposit, not lattice|construction=lattice"
+    "spacing|spacing must be at least 1|construction=spaced|spacing=0.99")
 # tools/gaps.py finds a planted slip line (no LAMMPS run).
-add_test(NAME gaps_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gaps.py
+add_test(NAME gaps_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_gaps.py
          ${PROJECT_SOURCE_DIR}/tools)
 
 # in.drive's own checks of its variables: one ERROR line each
-granwave_error_cases(drive_error drive_bad.lmp window
-    "window_too_long|99|window = 99 cycles of a 2-cycle drive. use -var window 1 or less"
-    "window_zero|0|window = 0 cycles of a 2-cycle drive")
-granwave_error_test(drive_error_resume drive_bad.lmp "resume must be no .* or yes .*, not maybe"
-                    -var window 1 -var resume maybe)
+granwave_error_cases(drive_error drive_bad.lmp
+    "window_too_long|window = 99 cycles of a 2-cycle drive. use -var window 1 or less|window=99"
+    "window_zero|window = 0 cycles of a 2-cycle drive|window=0"
+    "resume|resume must be no .* or yes .*, not maybe|window=1|resume=maybe")

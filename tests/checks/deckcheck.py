@@ -10,13 +10,13 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
 import granwave_io  # noqa: E402  (the one dump reader)
 
 LMP = os.environ["GRANWAVE_LMP"]
 MPIRUN = shlex.split(os.environ.get("GRANWAVE_MPIRUN", "mpirun"))
-DECKS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "decks")
+DECKS = os.path.join(ROOT, "tests", "decks")
 
 
 def run(deck, cwd, np_=1, env=None, **variables):

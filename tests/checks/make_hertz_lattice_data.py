@@ -1,11 +1,11 @@
 #!/usr/bin/python3
-"""Writes decks/hertz_lattice.data: a perturbed, slightly polydisperse 10 x 8
+"""Writes tests/data/hertz_lattice.data: a perturbed, slightly polydisperse 10 x 8
 triangular lattice of spheres (SI units, D ~ 1 mm, periodic in x) with random
 velocities, plus one type-2 sphere above the surface falling onto it (it comes
 within the bonding tolerance only after 100 steps of the test decks).
 Deterministic (fixed seed), so serial and mpirun runs see the same atom IDs.
 
-usage: make_hertz_lattice_data.py > decks/hertz_lattice.data"""
+usage: make_hertz_lattice_data.py > tests/data/hertz_lattice.data"""
 import math
 import random
 
@@ -24,7 +24,7 @@ top = atoms[-ncol + 3]
 gap = 1.2e-4    # surface-to-surface; closes at 2 m/s in 60 us (120 steps of 5e-7 s)
 atoms.append((2, diam0, top[2], top[3] + 0.5 * (top[1] + diam0) + gap, (0.0, -2.0)))
 
-print("# hertz/lattice test lattice (tests/make_hertz_lattice_data.py)\n")
+print("# hertz/lattice test lattice (tests/checks/make_hertz_lattice_data.py)\n")
 print("%d atoms\n2 atom types\n" % len(atoms))
 print("0 %.17g xlo xhi" % (ncol * a))
 print("%.17g %.17g ylo yhi" % (-2 * a, (nrow + 2) * a))
