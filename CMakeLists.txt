@@ -9,15 +9,65 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(MPI REQUIRED COMPONENTS CXX)
+# Debian 12's LAMMPS by default; another installed LAMMPS with
+# -D LAMMPS_DIR=<prefix>/lib/cmake/LAMMPS (tools/build-lammps makes one)
 find_package(LAMMPS REQUIRED)
-find_package(fmt REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 
-# Debian's LAMMPS headers expect the fmt v7 that is compiled into liblammps
-# (and not shipped); lammps_fmt_compat.h adapts them to the system fmt and is
-# force-included so every translation unit sees it before any LAMMPS header.
-set(GRANWAVE_COMPAT ${CMAKE_CURRENT_SOURCE_DIR}/src/lammps_fmt_compat.h)
+# What differs between the LAMMPS generations granwave supports is detected
+# here, from the installed LAMMPS, and nowhere else:
+#  - its version (find_package), for the plugin's version string and for
+#    the tests and decks whose syntax changed (GRANWAVE_LAMMPS_VERSION);
+#  - whether it installs its own fmt (4 Feb 2025 does). Debian 12's liblammps (29
+#    Sep 2021) compiles a private fmt v7 in but ships no fmt headers, and
+#    its headers call fmt::make_args_checked, which fmt 9 no longer has:
+#    lammps_fmt_compat.h (force-included) and .cpp adapt them to the system
+#    fmt. A LAMMPS with its own fmt needs neither, and exports the
+#    formatting entry points itself;
+#  - whether errors are exceptions (exceptions.h installed, as with 4 Feb
+#    2025 or a LAMMPS_EXCEPTIONS build): lmp_granwave then catches them as
+#    upstream's main does;
+#  - whether it installs command.h (Debian 12 does not: lammps_command.h
+#    declares the same class then).
+unset(GRANWAVE_LAMMPS_FMT CACHE)
+unset(GRANWAVE_LAMMPS_EXCEPTIONS_H CACHE)
+unset(GRANWAVE_LAMMPS_COMMAND_H CACHE)
+get_target_property(GRANWAVE_LAMMPS_INCLUDES LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
+find_file(GRANWAVE_LAMMPS_FMT fmt/format.h PATHS ${GRANWAVE_LAMMPS_INCLUDES} NO_DEFAULT_PATH)
+find_file(GRANWAVE_LAMMPS_EXCEPTIONS_H exceptions.h PATHS ${GRANWAVE_LAMMPS_INCLUDES}
+          NO_DEFAULT_PATH)
+set(GRANWAVE_LAMMPS_VERSION ${LAMMPS_VERSION})
+# LAMMPS's own version string, "29 Sep 2021": what its plugin loader compares
+string(SUBSTRING ${LAMMPS_VERSION} 0 4 _year)
+string(SUBSTRING ${LAMMPS_VERSION} 4 2 _month)
+string(SUBSTRING ${LAMMPS_VERSION} 6 2 _day)
+math(EXPR _day "${_day}")
+math(EXPR _month "${_month} - 1")
+set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+list(GET _months ${_month} _month)
+set(GRANWAVE_LAMMPS_VERSION_STRING "${_day} ${_month} ${_year}")
+set(GRANWAVE_LAMMPS_DEFINITIONS GRANWAVE_LAMMPS_VERSION=${GRANWAVE_LAMMPS_VERSION}
+    "GRANWAVE_LAMMPS_VERSION_STRING=\"${GRANWAVE_LAMMPS_VERSION_STRING}\"")
+if(GRANWAVE_LAMMPS_EXCEPTIONS_H)
+  list(APPEND GRANWAVE_LAMMPS_DEFINITIONS GRANWAVE_LAMMPS_EXCEPTIONS)
+endif()
+find_file(GRANWAVE_LAMMPS_COMMAND_H command.h PATHS ${GRANWAVE_LAMMPS_INCLUDES} NO_DEFAULT_PATH)
+if(GRANWAVE_LAMMPS_COMMAND_H)
+  list(APPEND GRANWAVE_LAMMPS_DEFINITIONS GRANWAVE_LAMMPS_COMMAND_H)
+endif()
+if(NOT GRANWAVE_LAMMPS_FMT)
+  find_package(fmt REQUIRED)
+endif()
+foreach(_feature FMT EXCEPTIONS_H COMMAND_H)
+  if(GRANWAVE_LAMMPS_${_feature})
+    set(_has_${_feature} yes)
+  else()
+    set(_has_${_feature} no)
+  endif()
+endforeach()
+message(STATUS "granwave: LAMMPS ${GRANWAVE_LAMMPS_VERSION_STRING} (${LAMMPS_DIR}): own fmt "
+        "${_has_FMT}, exceptions ${_has_EXCEPTIONS_H}, command.h ${_has_COMMAND_H}")
 
 # The styles, compiled once and shared by the plugin and the launcher.
 file(GLOB GRANWAVE_STYLE_SOURCES CONFIGURE_DEPENDS
@@ -26,15 +76,18 @@ file(GLOB GRANWAVE_STYLE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/compute_*.cpp)
 add_library(granwave_styles OBJECT
   ${GRANWAVE_STYLE_SOURCES}
-  src/granwave_register.cpp
-  src/lammps_fmt_compat.cpp)
+  src/granwave_register.cpp)
 target_include_directories(granwave_styles PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(granwave_styles PUBLIC
-  $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>)
-target_compile_options(granwave_styles PUBLIC -include ${GRANWAVE_COMPAT})
-target_link_libraries(granwave_styles PUBLIC MPI::MPI_CXX fmt::fmt Eigen3::Eigen)
+  $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS> ${GRANWAVE_LAMMPS_DEFINITIONS})
+target_link_libraries(granwave_styles PUBLIC MPI::MPI_CXX Eigen3::Eigen)
+if(NOT GRANWAVE_LAMMPS_FMT)
+  target_sources(granwave_styles PRIVATE src/lammps_fmt_compat.cpp)
+  target_compile_options(granwave_styles PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/src/lammps_fmt_compat.h)
+  target_link_libraries(granwave_styles PUBLIC fmt::fmt)
+endif()
 
 # The four-bond loop of pair hertz/lattice and fix gear5's two-atom pass,
 # compiled for AVX2 and chosen at run time on CPUs that have it; everything
@@ -58,7 +111,7 @@ target_link_libraries(granwaveplugin PRIVATE granwave_styles)
 set_target_properties(granwaveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Launcher: Debian's lmp plus granwave's styles and a `plugin` command.
-add_executable(lmp_granwave src/lmp_granwave.cpp src/plugin.cpp ${GRANWAVE_OBJECTS})
+add_executable(lmp_granwave src/lmp_granwave.cpp src/launcher_plugin.cpp ${GRANWAVE_OBJECTS})
 target_link_libraries(lmp_granwave PRIVATE granwave_styles LAMMPS::lammps ${CMAKE_DL_LIBS})
 
 enable_testing()

@@ -38,7 +38,9 @@ const char *const AUTHOR = "granwave developers";
 void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc regfunc)
 {
   lammpsplugin_t plugin;
-  plugin.version = static_cast<LAMMPS *>(lmp)->version;
+  // the LAMMPS this build was compiled against (CMakeLists.txt): a loader
+  // of another version says so, as upstream's plugin loader does
+  plugin.version = GRANWAVE_LAMMPS_VERSION_STRING;
   plugin.author = AUTHOR;
   plugin.handle = handle;
 

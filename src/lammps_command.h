@@ -1,13 +1,17 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   granwave: LAMMPS's Command interface. Debian does not ship command.h;
+   granwave: LAMMPS's Command interface. Debian 12 does not ship command.h;
    this declaration has the same layout (one pure virtual, no destructor),
    which is what Input::execute_command() relies on when it creates, runs and
-   deletes a command found in command_map.
+   deletes a command found in command_map. A LAMMPS that installs command.h
+   (GRANWAVE_LAMMPS_COMMAND_H, CMakeLists.txt) is used as it is.
 ------------------------------------------------------------------------- */
 
-#ifndef GRANWAVE_LAMMPS_COMMAND_H
-#define GRANWAVE_LAMMPS_COMMAND_H
+#ifndef GRANWAVE_LAMMPS_COMMAND_H_INCLUDED
+#define GRANWAVE_LAMMPS_COMMAND_H_INCLUDED
 
+#if defined(GRANWAVE_LAMMPS_COMMAND_H)
+#include "command.h"
+#else
 #include "pointers.h"
 
 namespace LAMMPS_NS {
@@ -19,5 +23,6 @@ class Command : protected Pointers {
 };
 
 }    // namespace LAMMPS_NS
+#endif
 
 #endif

@@ -13,13 +13,21 @@
    an included file runs within LAMMPS's include, out of the launcher's
    reach: an include whose file clears and then uses a granwave style stops
    with an ERROR that says so, before it runs.
+
+   With a LAMMPS whose errors are exceptions (GRANWAVE_LAMMPS_EXCEPTIONS,
+   detected by CMakeLists.txt), they are caught as upstream's main does:
+   LAMMPS has printed the ERROR line; screen and log are flushed and the
+   launcher exits 1 (MPI_Abort for an error of one rank).
 ------------------------------------------------------------------------- */
 
 #include "granwave_register.h"
-#include "plugin.h"
+#include "launcher_plugin.h"
 
 #include "comm.h"
 #include "error.h"
+#if defined(GRANWAVE_LAMMPS_EXCEPTIONS)
+#include "exceptions.h"
+#endif
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -41,7 +49,7 @@ namespace {
 
 Command *plugin_command_creator(LAMMPS *lmp)
 {
-  return new Plugin(lmp);
+  return new granwave::PluginCommand(lmp);
 }
 
 bool builtin_disabled()
@@ -52,7 +60,7 @@ bool builtin_disabled()
 
 void register_builtin(LAMMPS *lmp)
 {
-  if (!builtin_disabled()) granwave::register_styles(lmp, nullptr, &plugin_register);
+  if (!builtin_disabled()) granwave::register_styles(lmp, nullptr, &granwave::plugin_register);
 }
 
 // A new Force may well sit at the old one's address: ask its table instead.
@@ -184,27 +192,62 @@ void run_input(LAMMPS *lmp)
     MPI_Bcast(&command[0], n - 1, MPI_CHAR, 0, lmp->world);
     check_include(lmp, command);
     lmp->input->one(command);
+    std::istringstream words(command);
+    std::string first;
+    if (words >> first && first == "clear") granwave::plugin_forget(lmp);
     if (styles_lost(lmp)) register_builtin(lmp);
   }
   // at end of file: Input::file() reports a jump to a label never found
   lmp->input->file();
 }
 
+// the launcher's whole run of one input
+void run(LAMMPS *&lmp, int argc, char **argv)
+{
+  lmp = new LAMMPS(argc, argv, MPI_COMM_WORLD);
+  // command_map survives `clear`, so the plugin command stays available
+  (*lmp->input->command_map)["plugin"] = &plugin_command_creator;
+  register_builtin(lmp);
+  granwave::register_styles(lmp, nullptr, &record_name);
+  run_input(lmp);
+  delete lmp;
+  lmp = nullptr;
+}
+
+#if defined(GRANWAVE_LAMMPS_EXCEPTIONS)
+void flush_output(LAMMPS *lmp)
+{
+  if (!lmp) return;
+  if (lmp->screen) std::fflush(lmp->screen);
+  if (lmp->logfile) std::fflush(lmp->logfile);
+}
+#endif
+
 }    // namespace
 
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
-
-  auto lmp = new LAMMPS(argc, argv, MPI_COMM_WORLD);
-  // command_map survives `clear`, so the plugin command stays available
-  (*lmp->input->command_map)["plugin"] = &plugin_command_creator;
-  register_builtin(lmp);
-  granwave::register_styles(lmp, nullptr, &record_name);
-
-  run_input(lmp);
-  delete lmp;
-
+  LAMMPS *lmp = nullptr;
+#if defined(GRANWAVE_LAMMPS_EXCEPTIONS)
+  try {
+    run(lmp, argc, argv);
+  } catch (LAMMPSAbortException &ae) {
+    flush_output(lmp);
+    MPI_Abort(ae.get_universe(), 1);
+  } catch (LAMMPSException &) {
+    flush_output(lmp);
+    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Finalize();
+    return 1;
+  } catch (std::exception &e) {
+    flush_output(lmp);
+    std::fprintf(stderr, "Exception: %s\n", e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+#else
+  run(lmp, argc, argv);
+#endif
   MPI_Barrier(MPI_COMM_WORLD);
   MPI_Finalize();
   return 0;

@@ -10,6 +10,25 @@
 #   data/    data and restart files the decks read
 
 set(GRANWAVE_LMP $<TARGET_FILE:lmp_granwave>)
+
+# The lmp of the LAMMPS granwave is built with (Debian: /usr/bin/lmp; an
+# install: <prefix>/bin/lmp), and whether it has the PLUGIN package: then
+# it is upstream's loader, and the suite runs granwaveplugin.so through it.
+get_filename_component(_lammps_up3 "${LAMMPS_DIR}/../../.." ABSOLUTE)
+get_filename_component(_lammps_up4 "${LAMMPS_DIR}/../../../.." ABSOLUTE)
+unset(GRANWAVE_LAMMPS_LMP CACHE)
+find_program(GRANWAVE_LAMMPS_LMP lmp PATHS ${_lammps_up3}/bin ${_lammps_up4}/bin NO_DEFAULT_PATH)
+set(GRANWAVE_UPSTREAM_LMP "")
+if(GRANWAVE_LAMMPS_LMP)
+  execute_process(COMMAND ${GRANWAVE_LAMMPS_LMP} -h OUTPUT_VARIABLE _lmp_help ERROR_QUIET
+                  RESULT_VARIABLE _lmp_rc)
+  string(REGEX MATCH "Installed packages:[^\n]*\n[^\n]*\n([A-Z0-9 -]*\n)*" _packages "${_lmp_help}")
+  if(_packages MATCHES "(^|[ \n])PLUGIN([ \n]|$)")
+    set(GRANWAVE_UPSTREAM_LMP ${GRANWAVE_LAMMPS_LMP})
+  endif()
+endif()
+message(STATUS "granwave tests: lmp of this LAMMPS ${GRANWAVE_LAMMPS_LMP}; upstream loader "
+        "(PLUGIN): ${GRANWAVE_UPSTREAM_LMP}")
 set(GRANWAVE_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
 find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
@@ -23,7 +42,7 @@ endfunction()
 
 # In-process LAMMPS tests (lammps/NAME.cpp, with lammps_fixture.h): every
 # style registered.
-add_library(granwave_testlib OBJECT lammps/lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/plugin.cpp)
+add_library(granwave_testlib OBJECT lammps/lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/launcher_plugin.cpp)
 target_include_directories(granwave_testlib PUBLIC lammps)
 target_link_libraries(granwave_testlib PUBLIC granwave_styles LAMMPS::lammps GTest::gtest
                       ${CMAKE_DL_LIBS})
@@ -101,6 +120,19 @@ function(granwave_error_cases prefix deck)
                      -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks
                      -var inputs ${PROJECT_SOURCE_DIR}/inputs ${vars})
     set_tests_properties(${prefix}_${name} PROPERTIES WORKING_DIRECTORY ${rundir})
+    # the same through upstream's loader; not the launcher's own cases, nor
+    # decks that `clear` (upstream's clear unloads every plugin)
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck} _clears REGEX "^[ \t]*clear([ \t]|$)")
+    if(GRANWAVE_UPSTREAM_LMP AND NOT prefix MATCHES "^launcher" AND NOT _clears)
+      add_test(NAME ${prefix}_${name}_upstream
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/expect_error.sh "${regex}"
+                       ${GRANWAVE_UPSTREAM_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_scene.lmp
+                       -log none -var plugin $<TARGET_FILE:granwaveplugin>
+                       -var scene ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck}
+                       -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks
+                       -var inputs ${PROJECT_SOURCE_DIR}/inputs ${vars})
+      set_tests_properties(${prefix}_${name}_upstream PROPERTIES WORKING_DIRECTORY ${rundir})
+    endif()
   endforeach()
 endfunction()
 

@@ -1,13 +1,31 @@
-# lmp_granwave accepts lmp's flags and reproduces lmp on a stock deck.
-add_test(NAME launcher_matches_lmp
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_launcher.py ${GRANWAVE_LMP}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp)
-add_test(NAME launcher_matches_lmp_np2
-         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_launcher.py ${GRANWAVE_LMP}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp ${GRANWAVE_MPIRUN} -np 2)
-set_tests_properties(launcher_matches_lmp_np2 PROPERTIES PROCESSORS 2)
-granwave_error_cases(launcher plugin_missing.lmp
-    "plugin_missing_file|Open of plugin file")
+# lmp_granwave accepts lmp's flags and reproduces the lmp of its LAMMPS on a
+# stock deck.
+if(GRANWAVE_LAMMPS_LMP)
+  add_test(NAME launcher_matches_lmp
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_launcher.py ${GRANWAVE_LMP}
+                   ${GRANWAVE_LAMMPS_LMP} ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp)
+  add_test(NAME launcher_matches_lmp_np2
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_launcher.py ${GRANWAVE_LMP}
+                   ${GRANWAVE_LAMMPS_LMP} ${CMAKE_CURRENT_SOURCE_DIR}/decks/stock_lj.lmp
+                   ${GRANWAVE_MPIRUN} -np 2)
+  set_tests_properties(launcher_matches_lmp_np2 PROPERTIES PROCESSORS 2)
+endif()
+
+# Upstream's loader: the lmp of this LAMMPS, if it has the PLUGIN package,
+# loads granwaveplugin.so and gives every style's outputs bitwise as
+# lmp_granwave does (bench/trajectories: mono and poly, serial and np 2,
+# AVX2 and SSE2); the error tables run through it too (granwave_error_cases).
+if(GRANWAVE_UPSTREAM_LMP)
+  add_test(NAME upstream_loader_bitwise
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_upstream_loader.py
+                   ${PROJECT_SOURCE_DIR}/bench/trajectories ${GRANWAVE_LMP}
+                   ${GRANWAVE_UPSTREAM_LMP} $<TARGET_FILE:granwaveplugin>)
+  set_tests_properties(upstream_loader_bitwise PROPERTIES PROCESSORS 2)
+endif()
+granwave_error_cases(launcher_plugin plugin_bad.lmp
+    "unknown_subcommand|unknown sub-command reload|cmd=reload"
+    "load_no_file|plugin load command: missing file name|cmd=load"
+    "unload_args|plugin unload command: expected STYLE NAME|cmd=unload pair")
 granwave_deck_check(plugin_load_provides_styles check_plugin.py $<TARGET_FILE:granwaveplugin> ${PROJECT_SOURCE_DIR}/inputs)
 granwave_deck_check(launcher_styles_survive_clear check_clear.py ${PROJECT_SOURCE_DIR}/inputs)
 # a clear inside an included file is out of the launcher's reach: an ERROR

@@ -1,15 +1,15 @@
 #!/usr/bin/python3
-"""lmp_granwave must behave as Debian's lmp: same command-line flags, same
-numbers on a stock deck, serial and under mpirun.
+"""lmp_granwave must behave as the lmp of the LAMMPS it is built with: same
+command-line flags, same numbers on a stock deck, serial and under mpirun.
 
-usage: check_launcher.py LMP_GRANWAVE DECK [MPIRUN ...]"""
+usage: check_launcher.py LMP_GRANWAVE LMP DECK [MPIRUN ...]"""
 import os
 import re
 import subprocess
 import sys
 import tempfile
 
-launcher, deck, mpirun = sys.argv[1], sys.argv[2], sys.argv[3:]
+launcher, lmp, deck, mpirun = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 
 
 def final_numbers(cmd, logfile):
@@ -26,7 +26,7 @@ def final_numbers(cmd, logfile):
 
 with tempfile.TemporaryDirectory() as tmp:
     results = {}
-    for name, exe in (("lmp", "/usr/bin/lmp"), ("granwave", launcher)):
+    for name, exe in (("lmp", lmp), ("granwave", launcher)):
         log = os.path.join(tmp, name + ".log")
         cmd = mpirun + [exe, "-in", deck, "-var", "nsteps", "20", "-log", log,
                         "-screen", "none", "-echo", "log", "-nocite"]

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """granwaveplugin.so alone provides granwave's styles: with
 GRANWAVE_NO_BUILTIN=1 the launcher has none of them until `plugin load`,
-and the plugin's styles give the same numbers as the built-in ones.
+and the plugin's styles give the same numbers as the built-in ones. The
+plugin command behaves as upstream's (tests/decks/plugin_semantics.lmp):
+a missing file is reported and skipped, a second load ignored, unload and
+clear remove the styles, list shows what is loaded.
 
 usage: check_plugin.py PLUGIN.so INPUTS_DIR"""
 import os
@@ -28,4 +31,18 @@ with tempfile.TemporaryDirectory() as tmp:
     _, builtin = dc.read_dump(tmp + "/builtin.dump")
     _, loaded = dc.read_dump(tmp + "/plugin.dump")
     assert (builtin == loaded).all(), "plugin styles differ from the built-in ones"
-print("PASS: plugin load provides the styles, identical results")
+    log = dc.run("plugin_semantics.lmp", tmp, plugin=plugin)
+    for line in ("Open of file ./no-such-plugin.so failed",
+                 "Ignoring load of pair style hertz/lattice: must unload existing hertz/lattice "
+                 "plugin first",
+                 "Unloading pair style hertz/lattice",
+                 "Ignoring unload of pair style lj/cut: not from a plugin",
+                 "SEMANTICS DONE"):
+        assert line in log, "plugin_semantics.lmp: no line " + line
+    lists = log.split("Currently loaded plugins")[1:]
+    assert len(lists) == 3, lists
+    assert "pair style plugin hertz/lattice" in lists[0]
+    assert "pair style plugin hertz/lattice" not in lists[1] and "fix style plugin gear5" in lists[1]
+    assert "style plugin" not in lists[2].split("SEMANTICS")[0], "plugin clear left styles"
+    assert "compiled for LAMMPS version" not in log, "a same-version plugin reports a mismatch"
+print("PASS: plugin load provides the styles, identical results; upstream's plugin semantics")

@@ -5,10 +5,12 @@
 #include "lammps_fixture.h"
 
 #include "granwave_register.h"
-#include "plugin.h"
+#include "launcher_plugin.h"
 
 #include "atom.h"
+#include "compute.h"
 #include "input.h"
+#include "modify.h"
 #include "variable.h"
 
 #include <cmath>
@@ -29,7 +31,7 @@ LAMMPS *make_lammps()
   }
   auto lmp = new LAMMPS(static_cast<int>(args.size()), const_cast<char **>(args.data()),
                         MPI_COMM_WORLD);
-  granwave::register_styles(lmp, nullptr, &plugin_register);
+  granwave::register_styles(lmp, nullptr, &granwave::plugin_register);
   return lmp;
 }
 
@@ -68,6 +70,21 @@ double evaluate(LAMMPS *lmp, const std::string &expression)
   // an equal-style variable triggers thermo keywords and computes as needed
   commands(lmp, "variable granwave_eval equal " + expression);
   return lmp->input->variable->compute_equal("v_granwave_eval");
+}
+
+double local_sum(LAMMPS *lmp, const std::string &compute_id, int col)
+{
+  const int icompute = lmp->modify->find_compute(compute_id);
+  EXPECT_GE(icompute, 0) << "no compute " << compute_id;
+  if (icompute < 0) return 0.0;
+  LAMMPS_NS::Compute *c = lmp->modify->compute[icompute];
+  c->compute_local();
+  double sum = 0.0;
+  for (int n = 0; n < c->size_local_rows; ++n)
+    sum += col == 0 ? c->vector_local[n] : c->array_local[n][col - 1];
+  double total = 0.0;
+  MPI_Allreduce(&sum, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return total;
 }
 
 double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b, double floor)

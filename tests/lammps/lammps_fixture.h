@@ -32,6 +32,11 @@ std::vector<double> gather(LAMMPS_NS::LAMMPS *lmp, const std::string &name);
 // e.g. evaluate(lmp, "pe") or evaluate(lmp, "c_myke").
 double evaluate(LAMMPS_NS::LAMMPS *lmp, const std::string &expression);
 
+// Sum over all ranks of column col (1-based; 0 for a local vector) of a
+// compute's local data, computed now. (compute reduce of local data needs
+// the keyword `inputs local` in current LAMMPS, which 2021's lacks.)
+double local_sum(LAMMPS_NS::LAMMPS *lmp, const std::string &compute_id, int col);
+
 // Largest |a-b| / (|b| + floor) over two arrays of equal size.
 double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b,
                     double floor);

@@ -332,7 +332,7 @@ const std::string springs_gear5 = "fix g all gear5 constrain bottom y constrain 
 // The per-atom output is fix gear5's whole per-atom row: x'', x''', x'''',
 // x^(5) with one value per dimension each (8 columns in 2d, 12 in 3d).
 // LAMMPS reads a per-atom array with a stride of size_peratom_cols
-// (f_ID[tag][col] in formulas, atom-style variables): every entry read that
+// (F_ID[tag][col] in formulas, atom-style variables): every entry read that
 // way is the row's. memory_usage() is the row and the initialised flag per
 // atom: 64 + 4 bytes in 2d.
 TEST(FixGear5Layout, PerAtomRowIsTheOutput)
@@ -360,7 +360,7 @@ TEST(FixGear5Layout, PerAtomRowIsTheOutput)
     for (int t = 0; t < 4; ++t) {
       const double *r = &row[t * ncol];
       for (int c = 0; c < ncol; ++c)
-        EXPECT_EQ(lmp->input->variable->compute_equal(fmt::format("f_g[{}][{}]", t + 1, c + 1)),
+        EXPECT_EQ(lmp->input->variable->compute_equal(fmt::format("F_g[{}][{}]", t + 1, c + 1)),
                   r[c])
             << dim << "d tag " << t + 1 << " column " << c + 1;
       for (int d = 0; d < dim; ++d) {

@@ -223,16 +223,15 @@ TEST(PairHertzLattice, PerAtomTalliesAndSingle)
                  "compute pv all pressure NULL pair\n"
                  "compute pl all pair/local eng force p1 p2 p3\n"
                  "compute sums all reduce sum c_pea c_sa[1] c_sa[2] c_sa[4]\n"
-                 "compute lsum all reduce sum c_pl[1]\n"
                  "compute fall falling reduce sum c_pea\n"
                  "variable area equal lx*ly\n"
-                 "thermo_style custom step pe c_sums[1] c_lsum c_pv[1] c_sums[2] c_fall\n"
+                 "thermo_style custom step pe c_sums[1] c_pv[1] c_sums[2] c_fall\n"
                  "run 0\n");
     const double pe = evaluate(lmp, "pe");
     const double area = evaluate(lmp, "v_area");
     EXPECT_GT(pe, 0.0);
     EXPECT_NEAR(evaluate(lmp, "c_sums[1]"), pe, 1e-13 * pe) << newton;
-    EXPECT_NEAR(evaluate(lmp, "c_lsum"), pe, 1e-13 * pe) << newton;
+    EXPECT_NEAR(granwave_test::local_sum(lmp, "pl", 1), pe, 1e-13 * pe) << newton;
     for (const auto &[sum, p] : {std::pair<std::string, std::string>{"c_sums[2]", "c_pv[1]"},
                                  {"c_sums[3]", "c_pv[2]"},
                                  {"c_sums[4]", "c_pv[4]"}}) {
