@@ -106,8 +106,11 @@ endif()
 
 # Plugin for LAMMPS builds with the PLUGIN package; it must not link liblammps,
 # the host process provides it.
-add_library(granwaveplugin MODULE src/granwave_plugin.cpp ${GRANWAVE_OBJECTS})
-target_link_libraries(granwaveplugin PRIVATE granwave_styles)
+# (its second entry point, granwave_register_styles, enters the styles into
+# a LAMMPS instance without PLUGIN, e.g. from Python: launcher_plugin.cpp)
+add_library(granwaveplugin MODULE src/granwave_plugin.cpp src/launcher_plugin.cpp
+            ${GRANWAVE_OBJECTS})
+target_link_libraries(granwaveplugin PRIVATE granwave_styles ${CMAKE_DL_LIBS})
 set_target_properties(granwaveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Launcher: Debian's lmp plus granwave's styles and a `plugin` command.

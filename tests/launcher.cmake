@@ -39,3 +39,18 @@ add_test(NAME launcher_clear_in_include_np2
                  -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks -var inputs ${PROJECT_SOURCE_DIR}/inputs)
 set_tests_properties(launcher_clear_in_include_np2 PROPERTIES PROCESSORS 2
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/runs/launcher_clear_in_include)
+
+# The Python front door (python/granwave, examples/python/drive_lockin.py),
+# where python3 has a lammps module of the LAMMPS granwave is built with.
+execute_process(COMMAND ${PYTHON3} -c
+                "import lammps; print(lammps.lammps(cmdargs=['-log','none','-screen','none']).version())"
+                OUTPUT_VARIABLE _python_lammps OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(_python_lammps STREQUAL GRANWAVE_LAMMPS_VERSION)
+  add_test(NAME python_front_door
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_python.py
+                   ${PROJECT_SOURCE_DIR}/examples/python/drive_lockin.py
+                   ${PROJECT_SOURCE_DIR}/python $<TARGET_FILE:granwaveplugin>)
+else()
+  message(STATUS "granwave tests: no python3 lammps module of LAMMPS ${GRANWAVE_LAMMPS_VERSION} "
+          "(found '${_python_lammps}'): python_front_door not run")
+endif()
