@@ -54,3 +54,6 @@ else()
   message(STATUS "granwave tests: no python3 lammps module of LAMMPS ${GRANWAVE_LAMMPS_VERSION} "
           "(found '${_python_lammps}'): python_front_door not run")
 endif()
+
+# examples/: every deck runs as it is and gives its log excerpt, serial and np 2.
+granwave_deck_check(examples_as_shipped check_examples.py ${GRANWAVE_LMP} ${PROJECT_SOURCE_DIR}/examples)
