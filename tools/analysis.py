@@ -126,3 +126,10 @@ def contact_stats(bonds, y_of_id, D):
                 inclined_open=float(np.mean(fd <= 0)),
                 overlap_lower=float(oh[low[hor]].mean() / D),
                 overlap_upper=float(oh[~low[hor]].mean() / D))
+
+
+if __name__ == "__main__":
+    import module_help
+    module_help.main(__doc__,
+                     "tools/paper runs the analyses; tools/paper --report-only --out DIR "
+                     "recomputes them from DIR")

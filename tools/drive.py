@@ -278,3 +278,9 @@ def faults(g, D, top=10):
     strong = off.ravel() > 10 * med
     return dict(largest=largest, median=med / D, n_strong=int(strong.sum()),
                 line=longest_line(mid[strong], D))
+
+
+if __name__ == "__main__":
+    import module_help
+    module_help.main(__doc__,
+                     "tools/paper computes Sec. IV with it")

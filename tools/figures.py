@@ -163,3 +163,10 @@ def decline(out, curves, D):
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     return _save(fig, out, "fig9_decline.png")
+
+
+if __name__ == "__main__":
+    import module_help
+    module_help.main(__doc__,
+                     "tools/paper draws the figures; tools/paper --report-only --out DIR "
+                     "redraws them from DIR")

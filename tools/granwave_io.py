@@ -77,3 +77,9 @@ def lattice(x, y, nx):
     for r in range(idx.shape[0]):
         idx[r] = idx[r][np.argsort(x[idx[r]])]
     return idx
+
+
+if __name__ == "__main__":
+    import module_help
+    module_help.main(__doc__, "import it (sys.path.insert(0, 'tools'); import granwave_io) to read "
+                     "dumps, fronts, speeds and local dumps")

@@ -331,3 +331,9 @@ class Runner:
                 if time.time() - last >= self.interval and (pending or running):
                     print(self.status(todo, done, list(running.values()), rate), flush=True)
                     last = time.time()
+
+
+if __name__ == "__main__":
+    import module_help
+    module_help.main(__doc__,
+                     "tools/paper and tools/packings run their tasks through it")

@@ -453,3 +453,10 @@ def write(out, size):
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(markdown(size, sc, res, figs, timings))
     return res
+
+
+if __name__ == "__main__":
+    import module_help
+    module_help.main(__doc__,
+                     "tools/paper writes the report; tools/paper --report-only --out DIR "
+                     "rewrites it from DIR")
