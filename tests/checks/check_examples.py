@@ -26,7 +26,7 @@ def excerpt(log):
     keep, on = [], False
     lines = open(log).read().splitlines()
     for line in lines:
-        if line.startswith("Step"):
+        if line.lstrip().startswith("Step "):
             on = True
         elif line.startswith("Loop time"):
             on = False
