@@ -36,13 +36,19 @@ def linear_slope(h, v):
     return float(coef[0]), float(np.sqrt(s2 / np.sum((h - h.mean()) ** 2)))
 
 
+def fitted_rows(h):
+    """The rows the depth fits use: below the free surface (h > 0); the
+    surface row's beads have no neighbours above."""
+    return h > 0
+
+
 def depth_profile(v, D):
     """Claims of Fig. 3/4 for one per-row front velocity profile v[row]. The
     fits use the rows below the free surface (h > 0); the surface row, whose
     beads have no neighbours above, is reported on its own."""
     n = len(v)
     h = depth(n, D)
-    ok = h > 0
+    ok = fitted_rows(h)
     b, b_err = power_law(h, v)
     # lower and upper half separately: how much the exponent depends on the range
     half = n // 2

@@ -6,11 +6,16 @@ import os
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt                    # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
-from matplotlib.colors import LogNorm              # noqa: E402
+from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
+from matplotlib.colors import LogNorm, Normalize   # noqa: E402
+from matplotlib.ticker import FuncFormatter, LogLocator  # noqa: E402
 import numpy as np                                 # noqa: E402
 
+import analysis                                    # noqa: E402
+
 MM = 1e3   # m -> mm on the axes
+# every tick of a log scale labelled as a plain number (0.2, 0.5, 1, 2, ...)
+TICK_LABEL = FuncFormatter(lambda value, _: "%g" % value)
 
 
 def _save(fig, out, name, dpi=110):
@@ -65,10 +70,25 @@ def kemap(out, panels):
 
 
 def depth_curves(out, name, title, curves, ylabel):
-    """Figs. 3, 4: front velocity versus depth; curves: [(label, h, v, err)]."""
+    """Figs. 3, 4: front velocity versus depth; curves: [(label, h, v, err)].
+    The rows the fits use (analysis.fitted_rows) are filled markers and set
+    the scale; the others (the surface row) are open markers, drawn at the
+    edge if they lie beyond it."""
     fig, ax = plt.subplots(figsize=(6, 4.2))
+    lo, hi = np.inf, -np.inf
     for label, h, v, err in curves:
-        ax.errorbar(h * MM, v, yerr=err, fmt=".-", ms=3, lw=1, elinewidth=0.5, label=label)
+        fit = analysis.fitted_rows(h)
+        line = ax.errorbar(h[fit] * MM, v[fit], yerr=err[fit], fmt=".-", ms=3, lw=1,
+                           elinewidth=0.5, label=label)[0]
+        lo, hi = min(lo, (v - err)[fit].min()), max(hi, (v + err)[fit].max())
+        ax.plot(h[~fit] * MM, v[~fit], "o", mfc="none", ms=5, color=line.get_color())
+    pad = 0.05 * (hi - lo)
+    ax.set_ylim(lo - pad, hi + pad)
+    for line in ax.lines:
+        if line.get_marker() == "o":
+            line.set_ydata(np.clip(line.get_ydata(), lo - pad, hi + pad))
+    ax.plot([], [], "o", mfc="none", color="gray", label="surface row (not fitted; clipped "
+            "to the axes)")
     ax.set_xlabel("depth h (mm)")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=9)
@@ -90,24 +110,51 @@ def speed_time(out, curves):
     return _save(fig, out, "fig5_speed_time.png")
 
 
-def _field(ax, fig, g, values, label, cmap, norm=None, vmin=None, vmax=None):
-    extent = (g["x"].min() * MM, g["x"].max() * MM, g["y"].min() * MM, g["y"].max() * MM)
-    im = ax.imshow(values, origin="lower", extent=extent, cmap=cmap, norm=norm, vmin=vmin,
-                   vmax=vmax, aspect="equal", interpolation="nearest")
+def _colour_norm(values):
+    """Log colours where the positive values span more than a decade and a
+    half, linear ones otherwise; the colour bar's ticks to match (labelled
+    at 1, 2, 5 of every decade on a log scale, so a short range still shows
+    several labels)."""
+    pos = values[np.isfinite(values) & (values > 0)]
+    lo, hi = (pos.min(), pos.max()) if pos.size else (0.0, 1.0)
+    if pos.size and hi > 30 * lo:
+        return LogNorm(lo, hi), LogLocator(subs=(1.0, 2.0, 5.0)), TICK_LABEL
+    finite = values[np.isfinite(values)]
+    return Normalize(finite.min(), finite.max()), None, None
+
+
+def _bead_map(ax, fig, g, values, label, cmap, norm, ticks=None, tick_format=None):
+    """Each bead a disc of its diameter at its real position (the odd rows'
+    half-diameter offset kept); NaN values (held components) are left out."""
+    ok = np.isfinite(values)
+    x, y = g["x"][ok] * MM, g["y"][ok] * MM
+    d = g["diameter"][ok] * MM
+    # (without edges or antialiasing: discs of a 256 x 256 packing are about a
+    # pixel wide, and blended edges would texture the map and triple the file)
+    discs = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=np.column_stack([x, y]),
+                              offset_transform=ax.transData, cmap=cmap, norm=norm,
+                              linewidths=0, antialiaseds=d.size < 10000)
+    discs.set_array(values[ok])
+    ax.add_collection(discs)
+    ax.set_xlim(g["x"].min() * MM - d.max(), g["x"].max() * MM + d.max())
+    ax.set_ylim(g["y"].min() * MM - d.max(), g["y"].max() * MM + d.max())
+    ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
-    fig.colorbar(im, ax=ax, label=label, shrink=0.8)
+    bar = fig.colorbar(discs, ax=ax, label=label, shrink=0.8, ticks=ticks, format=tick_format)
+    return bar
 
 
 def amplitude_maps(out, name, title, g):
-    """Figs. 6, 10: acceleration amplitude at the drive frequency, x and y."""
+    """Figs. 6, 10: acceleration amplitude at the drive frequency, x and y,
+    on a log colour scale where the amplitudes span more than a decade and a
+    half (else linear); components held by the constraints are left out."""
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
     for ax, col, comp in zip(axes, ("ax_amp", "ay_amp"), "xy"):
-        a = g[col]
-        pos = a[a > 0]
-        _field(ax, fig, g, np.where(a > 0, a, np.nan), "|a_%s| (m/s^2)" % comp, "viridis",
-               norm=LogNorm(pos.min(), pos.max()))
+        a = np.where(g[col] > 0, g[col], np.nan)
+        norm, ticks, fmt = _colour_norm(a)
+        _bead_map(ax, fig, g, a, "|a_%s| (m/s^2)" % comp, "viridis", norm, ticks, fmt)
         ax.set_title("%s-acceleration amplitude at the drive frequency" % comp, fontsize=9)
     fig.suptitle(title, fontsize=10)
     return _save(fig, out, name)
@@ -115,16 +162,20 @@ def amplitude_maps(out, name, title, g):
 
 def phase_maps(out, name, title, g):
     """Figs. 7, 11: acceleration phase relative to the driven wall's
-    acceleration (phase pi against sin(omega t)); components held by the
-    constraints (no amplitude) are blank."""
+    acceleration (phase pi against sin(omega t)), in a cyclic colour map
+    whose range is the data's, symmetric about 0 (the full -pi..pi only if
+    the phases reach it); components held by the constraints are blank."""
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
     for ax, col, amp, comp in zip(axes, ("ax_phase", "ay_phase"), ("ax_amp", "ay_amp"),
                                   "xy"):
-        rel = np.angle(np.exp(1j * (g[col] - np.pi)))
-        _field(ax, fig, g, np.where(g[amp] > 0, rel, np.nan), "phase of a_%s - wall's (rad)"
-               % comp, "twilight_shifted", vmin=-np.pi, vmax=np.pi)
-        ax.set_title("%s-acceleration phase relative to the driven wall" % comp, fontsize=9)
+        rel = np.where(g[amp] > 0, np.angle(np.exp(1j * (g[col] - np.pi))), np.nan)
+        reach = np.nanmax(np.abs(rel)) if np.isfinite(rel).any() else np.pi
+        limit = min(np.pi, np.ceil(max(reach, 1e-3) * 10) / 10)
+        _bead_map(ax, fig, g, rel, "phase of a_%s - wall's (rad)" % comp, "twilight_shifted",
+                  Normalize(-limit, limit))
+        ax.set_title("%s-acceleration phase relative to the driven wall (range +-%.1f rad)"
+                     % (comp, limit), fontsize=9)
     fig.suptitle(title, fontsize=10)
     return _save(fig, out, name)
 
@@ -134,10 +185,11 @@ def displacement_velocity(out, g, t):
     field at the end of the drive."""
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
-    _field(axes[0], fig, g, g["c_disp[4]"] * 1e6, "|displacement| (um)", "magma")
+    disp = g["c_disp[4]"] * 1e6
+    _bead_map(axes[0], fig, g, disp, "|displacement| (um)", "magma", Normalize(0, disp.max()))
     axes[0].set_title("displacement from equilibrium, t = %.3f s" % t, fontsize=9)
     speed = np.hypot(g["vx"], g["vy"])
-    _field(axes[1], fig, g, speed * 1e3, "|v| (mm/s)", "Blues")
+    _bead_map(axes[1], fig, g, speed * 1e3, "|v| (mm/s)", "Blues", Normalize(0, speed.max() * 1e3))
     ny, nx = speed.shape
     s = (slice(None, None, max(1, ny // 16)), slice(None, None, max(1, nx // 16)))
     axes[1].quiver(g["x"][s] * MM, g["y"][s] * MM, g["vx"][s], g["vy"][s], color="k",
@@ -157,6 +209,9 @@ def decline(out, curves, D):
         x = np.arange(1, a.shape[1] + 1) * D * MM
         ax.semilogy(x, a.mean(0), "-", label=label + ": column mean")
         ax.semilogy(x, a.max(0), ":", label=label + ": column max")
+    # labels at 1, 2, 5 of every decade: a range under a decade still reads
+    ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(TICK_LABEL)
     ax.set_xlabel("distance from the driven wall (mm)")
     ax.set_ylabel("x-acceleration amplitude (m/s^2)")
     ax.set_title("amplitude decline with distance", fontsize=9)
