@@ -52,6 +52,12 @@ inline double hertz_energy(double g, double d)
   return d > 0.0 ? 0.4 * g * d * d * std::sqrt(d) : 0.0;
 }
 
+// tangent stiffness dF/dd = 1.5 g sqrt(d) of a contact at overlap d
+inline double hertz_tangent_stiffness(double g, double d)
+{
+  return d > 0.0 ? 1.5 * g * std::sqrt(d) : 0.0;
+}
+
 // in-plane perpendicular t = (-u_y, u_x) of a 2D unit vector
 inline void perpendicular_2d(const double u[3], double t[3])
 {

@@ -25,6 +25,8 @@
 #ifndef GRANWAVE_STABILITY_KERNEL_H
 #define GRANWAVE_STABILITY_KERNEL_H
 
+#include "hertz_kernel.h"
+
 #include <cmath>
 #include <limits>
 
@@ -49,11 +51,6 @@ constexpr StabilityLimits VERLET_LIMITS = {2.0, 2.0};
 // < 1e-9 per step and velocity Verlet's frequency error (omega dt)^2/24 is
 // 4e-4 (the work-precision report, doc/accuracy.md, checks it on the scenes)
 constexpr double ACCURATE_OMEGA_DT = 0.1;
-
-inline double hertz_tangent_stiffness(double g, double d)
-{
-  return d > 0.0 ? 1.5 * g * std::sqrt(d) : 0.0;
-}
 
 // weight of a contact of atom i (mass mi) with j in the Gershgorin row sum
 inline double gershgorin_weight(double mi, double mj)
