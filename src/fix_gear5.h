@@ -46,6 +46,8 @@ class FixGear5 : public Fix, public granwave::PrescribedMotion {
   void hold(int dim, int groupbit) override;
   void prescribe(int i, int dim, double a, double b, double c, double d) override;
   void reset_history() override;
+  // group bits of the atoms whose component d (0..2) this fix constrains
+  int constrained_groupbits(int d) const { return constrained_bits[d]; }
   // Stored derivative x^(order) of local atom i, dim 0 .. dimension - 1,
   // order 2..5.
   double derivative(int i, int dim, int order) const;

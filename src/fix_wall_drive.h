@@ -38,6 +38,9 @@ class FixWallDrive : public Fix {
   void end_of_step() override;
   double compute_vector(int) override;
   int driven_dim() const { return dim; }
+  bool is_sine() const { return shape == granwave::DriveShape::SINE; }
+  double drive_amplitude() const { return amplitude; }
+  double drive_omega() const { return omega; }    // 2 pi FREQ (sine)
   // displacement in place before the latest run's set-up moved the wall to
   // u(t): a step drive's jump at set-up is u(t) minus this (energy ledger)
   double displacement_before_setup() const { return u_before_setup; }

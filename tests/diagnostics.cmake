@@ -48,3 +48,9 @@ granwave_error_cases(diagnostics_error diagnostics_bad.lmp
 # starts at step 5000, with the time step from the log
 add_test(NAME front_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_front_tool.py
          ${PROJECT_SOURCE_DIR}/tools)
+
+# compute linear/response: the small-amplitude limit of the time-domain
+# drive (and not the strong one), serial = np 2; bad input.
+granwave_deck_check(linear_response check_linear_response.py)
+granwave_error_cases(linear_response linear_response.lmp
+    "step_drive|fix drive is a step. the response is to a sine drive|drive=step")

@@ -75,7 +75,8 @@ TEST(LinearLattice, UndampedChainIsTheAnalyticDiscreteChain)
 {
   // N beads on a line, each bond compressed by d0; bead 0 driven in x with
   // amplitude A, bead N-1 held, y held: u_n = A sin((L - n) q) / sin(L q),
-  // L = N - 1, cos q = 1 - w^2 m / (2 k), below and above the band edge
+  // L = N - 1, cos q = 1 - w^2 m / (2 k), across the band (0.05 to 0.93
+  // of its edge 2 sqrt(k / m))
   const int N = 12;
   const double d0 = 3e-7, r = 2 * R - d0, A = 1e-8;
   const BondLaw b = law(0.0, 0.0);
