@@ -76,7 +76,8 @@ file(GLOB GRANWAVE_STYLE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/compute_*.cpp)
 add_library(granwave_styles OBJECT
   ${GRANWAVE_STYLE_SOURCES}
-  src/granwave_register.cpp)
+  src/granwave_register.cpp
+  src/lattice_state.cpp)
 target_include_directories(granwave_styles PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>)

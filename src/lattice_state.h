@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granwave: the linear problem of the current state, gathered on proc 0
+   for the frequency-domain computes (linear/response, linear/modes): per
+   atom its ID, mass and the kind of each component (held where fix gear5
+   constrains it or no fix gear5 integrates the atom, prescribed where a
+   fix wall/drive moves it), per bond of the frozen topology its blocks'
+   inputs (linear_lattice.h). The one place that reads these from LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifndef GRANWAVE_LATTICE_STATE_H
+#define GRANWAVE_LATTICE_STATE_H
+
+#include "linear_lattice.h"
+#include "lmptype.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+class FixWallDrive;
+class LAMMPS;
+class PairHertzLattice;
+}    // namespace LAMMPS_NS
+
+namespace granwave {
+
+struct LatticeState {
+  std::vector<LAMMPS_NS::tagint> tag;    // atom k's ID
+  std::vector<double> mass;
+  std::vector<Dof> dof;                  // component 2 k + d
+  std::vector<double> prescribed;        // amplitude of prescribed components
+  std::vector<LatticeBond> bonds;
+  int natoms() const { return static_cast<int>(tag.size()); }
+};
+
+// Collective; filled on proc 0 only (empty elsewhere). The components that
+// `drive` moves are prescribed with its amplitude; those of any other fix
+// wall/drive (all of them if drive is null, as for modes) are held.
+LatticeState gather_lattice_state(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairHertzLattice *pair,
+                                  const LAMMPS_NS::FixWallDrive *drive);
+
+}    // namespace granwave
+
+#endif
