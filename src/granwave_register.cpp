@@ -5,6 +5,7 @@
 #include "granwave_register.h"
 
 #include "compute_contact_local.h"
+#include "compute_linear_modes.h"
 #include "compute_linear_response.h"
 #include "compute_wave_front.h"
 #include "fix_energy_ledger.h"
@@ -76,6 +77,8 @@ void granwave::register_styles(void *lmp, void *handle, lammpsplugin_regfunc reg
          "granwave per-layer least-squares velocity of the wave front");
   styled("fix", &styled_creator<FixLockin>, "lockin",
          "granwave per-atom acceleration amplitude and phase at a drive frequency");
+  styled("compute", &styled_creator<ComputeLinearModes>, "linear/modes",
+         "granwave normal modes of the frozen lattice near a frequency");
   styled("compute", &styled_creator<ComputeLinearResponse>, "linear/response",
          "granwave frequency-domain response of the frozen lattice to a sine drive");
   styled("compute", &styled_creator<ComputeContactLocal>, "contact/local",

@@ -54,3 +54,8 @@ add_test(NAME front_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/c
 granwave_deck_check(linear_response check_linear_response.py)
 granwave_error_cases(linear_response linear_response.lmp
     "step_drive|fix drive is a step. the response is to a sine drive|drive=step")
+
+# compute linear/modes: a chain's analytic spectrum, serial and np 2; bad input.
+granwave_deck_check(linear_modes check_linear_modes.py)
+granwave_error_cases(linear_modes linear_modes.lmp
+    "negative_freq|FREQ -5 must be >= 0|freq=-5")
