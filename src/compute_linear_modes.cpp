@@ -11,7 +11,6 @@
 
 #include "compute_linear_modes.h"
 
-#include "fix_lattice_bonds.h"
 #include "lattice_state.h"
 #include "pair_hertz_lattice.h"
 
@@ -73,17 +72,14 @@ void ComputeLinearModes::init()
 void ComputeLinearModes::solve()
 {
   if (solved_step == update->ntimestep) return;
-  FixLatticeBonds *topology = pair->topology();
-  if (!topology || !topology->built)
-    error->all(FLERR, "Compute linear/modes: the bond topology is frozen at the first run; "
-                      "use run 0 before the first output");
   if (atom->nmax > nmax) {
     memory->destroy(shapes);
     nmax = atom->nmax;
     memory->create(shapes, nmax, 2 * nmodes, "linear/modes:shapes");
     array_atom = shapes;
   }
-  const granwave::LatticeState state = granwave::gather_lattice_state(lmp, pair, nullptr);
+  const granwave::LatticeState state =
+      granwave::gather_lattice_state(lmp, pair, nullptr, "Compute linear/modes");
 
   // proc 0: the modes; per atom ID the 2 nmodes shape values
   const tagint maxtag = atom->map_tag_max;

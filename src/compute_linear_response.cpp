@@ -10,7 +10,6 @@
 
 #include "compute_linear_response.h"
 
-#include "fix_lattice_bonds.h"
 #include "fix_wall_drive.h"
 #include "lattice_state.h"
 #include "pair_hertz_lattice.h"
@@ -70,10 +69,6 @@ void ComputeLinearResponse::init()
 void ComputeLinearResponse::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
-  FixLatticeBonds *topology = pair->topology();
-  if (!topology || !topology->built)
-    error->all(FLERR, "Compute linear/response: the bond topology is frozen at the first run; "
-                      "use run 0 before the first output");
   if (atom->nmax > nmax) {
     memory->destroy(result);
     nmax = atom->nmax;
@@ -81,7 +76,8 @@ void ComputeLinearResponse::compute_peratom()
     array_atom = result;
   }
 
-  const granwave::LatticeState state = granwave::gather_lattice_state(lmp, pair, drive);
+  const granwave::LatticeState state =
+      granwave::gather_lattice_state(lmp, pair, drive, "Compute linear/response");
 
   // proc 0 solves; results by atom ID: amp_x, phase_x, amp_y, phase_y
   const tagint maxtag = atom->map_tag_max;

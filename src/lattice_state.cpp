@@ -10,6 +10,7 @@
 #include "pair_hertz_lattice.h"
 
 #include "atom.h"
+#include "error.h"
 #include "lammps.h"
 #include "modify.h"
 
@@ -42,8 +43,11 @@ std::vector<double> gather(const std::vector<double> &mine, MPI_Comm world)
 }    // namespace
 
 granwave::LatticeState granwave::gather_lattice_state(LAMMPS *lmp, PairHertzLattice *pair,
-                                                      const FixWallDrive *drive)
+                                                      const FixWallDrive *drive, const char *who)
 {
+  if (!pair->topology() || !pair->topology()->built)
+    lmp->error->all(FLERR, "{}: the bond topology is frozen at the first run; use run 0 before "
+                           "the first output", who);
   Atom *atom = lmp->atom;
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
