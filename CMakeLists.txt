@@ -29,7 +29,8 @@ find_package(GTest REQUIRED)
 #    2025 or a LAMMPS_EXCEPTIONS build): lmp_granwave then catches them as
 #    upstream's main does;
 #  - whether it installs command.h (Debian 12 does not: lammps_command.h
-#    declares the same class then).
+#    declares the same class then);
+#  - how an abort exception gives its communicator (get_universe()).
 unset(GRANWAVE_LAMMPS_FMT CACHE)
 unset(GRANWAVE_LAMMPS_EXCEPTIONS_H CACHE)
 unset(GRANWAVE_LAMMPS_COMMAND_H CACHE)
@@ -51,6 +52,18 @@ set(GRANWAVE_LAMMPS_DEFINITIONS GRANWAVE_LAMMPS_VERSION=${GRANWAVE_LAMMPS_VERSIO
     "GRANWAVE_LAMMPS_VERSION_STRING=\"${GRANWAVE_LAMMPS_VERSION_STRING}\"")
 if(GRANWAVE_LAMMPS_EXCEPTIONS_H)
   list(APPEND GRANWAVE_LAMMPS_DEFINITIONS GRANWAVE_LAMMPS_EXCEPTIONS)
+  # the communicator of an abort: get_universe() (4 Feb 2025) or the public
+  # member universe (29 Sep 2021)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_INCLUDES ${GRANWAVE_LAMMPS_INCLUDES})
+  set(CMAKE_REQUIRED_LIBRARIES MPI::MPI_CXX)
+  unset(GRANWAVE_LAMMPS_GET_UNIVERSE CACHE)
+  check_cxx_source_compiles("#include \"exceptions.h\"
+int main() { LAMMPS_NS::LAMMPSAbortException e(\"\", MPI_COMM_WORLD); return e.get_universe() == MPI_COMM_WORLD; }"
+                            GRANWAVE_LAMMPS_GET_UNIVERSE)
+  if(GRANWAVE_LAMMPS_GET_UNIVERSE)
+    list(APPEND GRANWAVE_LAMMPS_DEFINITIONS GRANWAVE_LAMMPS_GET_UNIVERSE)
+  endif()
 endif()
 find_file(GRANWAVE_LAMMPS_COMMAND_H command.h PATHS ${GRANWAVE_LAMMPS_INCLUDES} NO_DEFAULT_PATH)
 if(GRANWAVE_LAMMPS_COMMAND_H)

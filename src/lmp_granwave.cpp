@@ -234,7 +234,11 @@ int main(int argc, char **argv)
     run(lmp, argc, argv);
   } catch (LAMMPSAbortException &ae) {
     flush_output(lmp);
+#if defined(GRANWAVE_LAMMPS_GET_UNIVERSE)
     MPI_Abort(ae.get_universe(), 1);
+#else
+    MPI_Abort(ae.universe, 1);
+#endif
   } catch (LAMMPSException &) {
     flush_output(lmp);
     MPI_Barrier(MPI_COMM_WORLD);

@@ -121,12 +121,15 @@ function(granwave_error_cases prefix deck)
                      -var inputs ${PROJECT_SOURCE_DIR}/inputs ${vars})
     set_tests_properties(${prefix}_${name} PROPERTIES WORKING_DIRECTORY ${rundir})
     # the same through upstream's loader; not the launcher's own cases, nor
-    # decks that `clear` (upstream's clear unloads every plugin)
+    # decks that `clear` (upstream's clear unloads every plugin). Unbuffered
+    # (stdbuf): the main of 29 Sep 2021 calls MPI_Abort on an "ERROR on proc"
+    # without flushing stdout, so into a pipe that line would be lost
     file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck} _clears REGEX "^[ \t]*clear([ \t]|$)")
     if(GRANWAVE_UPSTREAM_LMP AND NOT prefix MATCHES "^launcher" AND NOT _clears)
       add_test(NAME ${prefix}_${name}_upstream
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/expect_error.sh "${regex}"
-                       ${GRANWAVE_UPSTREAM_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_scene.lmp
+                       stdbuf -o0 ${GRANWAVE_UPSTREAM_LMP}
+                       -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_scene.lmp
                        -log none -var plugin $<TARGET_FILE:granwaveplugin>
                        -var scene ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck}
                        -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks

@@ -28,7 +28,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for freq, first in ((0, 1), (mid, 19)):
         for np_ in (1, 2):
             log = dc.run("linear_modes.lmp", tmp, np_, freq="%.17g" % freq)
-            row = re.search(r"^\s*Step c_modes.*\n(?:Compute linear/modes.*\n)?\s*0 (.*)$", log,
+            row = re.search(r"^\s*Step\s+c_modes.*\n(?:Compute linear/modes.*\n)?\s*0\s+(.*)$", log,
                             re.M)
             assert row, log[-2000:]
             values = [float(v) for v in row.group(1).split()]
