@@ -49,7 +49,6 @@ ComputeLinearModes::ComputeLinearModes(LAMMPS *lmp, int narg, char **arg) :
   extarray = 0;
   peratom_flag = 1;
   size_peratom_cols = 2 * nmodes;
-  table.assign(2 * nmodes, 0.0);
   memory->create(array, nmodes, 2, "linear/modes:array");
 }
 
@@ -82,8 +81,7 @@ void ComputeLinearModes::solve()
       granwave::gather_lattice_state(lmp, pair, nullptr, "Compute linear/modes");
 
   // proc 0: the modes; per atom ID the 2 nmodes shape values
-  const tagint maxtag = atom->map_tag_max;
-  std::vector<double> by_tag(2 * nmodes * static_cast<size_t>(maxtag), 0.0);
+  std::vector<double> by_tag(2 * nmodes * static_cast<size_t>(atom->map_tag_max), 0.0);
   int solved = 1;
   if (comm->me == 0) {
     const double w = 2.0 * M_PI * target;
@@ -95,8 +93,8 @@ void ComputeLinearModes::solve()
                                      state.dof, nmodes, w2, modes) ? 1 : 0;
     if (solved) {
       for (int j = 0; j < nmodes; ++j) {
-        table[2 * j] = std::sqrt(std::max(modes.w2[j], 0.0)) / (2.0 * M_PI);
-        table[2 * j + 1] = granwave::participation_ratio(modes.shape.col(j), state.dof);
+        array[j][0] = std::sqrt(std::max(modes.w2[j], 0.0)) / (2.0 * M_PI);
+        array[j][1] = granwave::participation_ratio(modes.shape.col(j), state.dof);
         for (int k = 0; k < state.natoms(); ++k)
           for (int d = 0; d < 2; ++d)
             by_tag[2 * nmodes * (state.tag[k] - 1) + 2 * j + d] = modes.shape(2 * k + d, j);
@@ -109,17 +107,9 @@ void ComputeLinearModes::solve()
   if (!solved)
     error->all(FLERR, "Compute linear/modes: the eigensolver did not converge (or fewer than "
                       "N + 1 free components); try another N or FREQ");
-  MPI_Bcast(table.data(), 2 * nmodes, MPI_DOUBLE, 0, world);
-  MPI_Bcast(by_tag.data(), static_cast<int>(by_tag.size()), MPI_DOUBLE, 0, world);
-  for (int j = 0; j < nmodes; ++j) {
-    array[j][0] = table[2 * j];
-    array[j][1] = table[2 * j + 1];
-  }
-  const tagint *tag = atom->tag;
-  const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int c = 0; c < 2 * nmodes; ++c)
-      shapes[i][c] = (mask[i] & groupbit) ? by_tag[2 * nmodes * (tag[i] - 1) + c] : 0.0;
+  // (memory->create makes the global array one contiguous block)
+  MPI_Bcast(array[0], 2 * nmodes, MPI_DOUBLE, 0, world);
+  granwave::spread_by_tag(lmp, by_tag, 2 * nmodes, groupbit, shapes);
   solved_step = update->ntimestep;
 }
 

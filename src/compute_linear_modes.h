@@ -16,8 +16,6 @@ ComputeStyle(linear/modes,ComputeLinearModes);
 
 #include "compute.h"
 
-#include <vector>
-
 namespace LAMMPS_NS {
 
 class ComputeLinearModes : public Compute {
@@ -34,7 +32,6 @@ class ComputeLinearModes : public Compute {
   double target;    // frequency (Hz) the modes are nearest to
   class PairHertzLattice *pair;
   bigint solved_step;         // step of the last solve, -1 before the first
-  std::vector<double> table;  // per mode: frequency (Hz), participation ratio
   int nmax;
   double **shapes;            // per atom: x, y of each mode
   void solve();

@@ -27,7 +27,6 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
-using granwave::Dof;
 
 /* ---------------------------------------------------------------------- */
 
@@ -79,9 +78,9 @@ void ComputeLinearResponse::compute_peratom()
   const granwave::LatticeState state =
       granwave::gather_lattice_state(lmp, pair, drive, "Compute linear/response");
 
-  // proc 0 solves; results by atom ID: amp_x, phase_x, amp_y, phase_y
-  const tagint maxtag = atom->map_tag_max;
-  std::vector<double> by_tag(4 * static_cast<size_t>(maxtag), 0.0);
+  // proc 0 solves; results by atom ID in lockin's layout: amp_x, phase_x,
+  // amp_y, phase_y, and zero means
+  std::vector<double> by_tag(NCOL * static_cast<size_t>(atom->map_tag_max), 0.0);
   int solved = 1;
   if (comm->me == 0) {
     const int n = state.natoms();
@@ -94,8 +93,8 @@ void ComputeLinearResponse::compute_peratom()
       for (int k = 0; k < n; ++k)
         for (int d = 0; d < 2; ++d)
           granwave::acceleration_amplitude_phase(U[2 * k + d], w,
-                                                 by_tag[4 * (state.tag[k] - 1) + 2 * d],
-                                                 by_tag[4 * (state.tag[k] - 1) + 2 * d + 1]);
+                                                 by_tag[NCOL * (state.tag[k] - 1) + 2 * d],
+                                                 by_tag[NCOL * (state.tag[k] - 1) + 2 * d + 1]);
       utils::logmesg(lmp, "Compute linear/response: {} atoms, {} bonds, solved in {:.3g} s\n", n,
                      state.bonds.size(), MPI_Wtime() - start);
     }
@@ -104,15 +103,7 @@ void ComputeLinearResponse::compute_peratom()
   if (!solved)
     error->all(FLERR, "Compute linear/response: the linear system is singular at this "
                       "frequency (a resonance of the undamped lattice)");
-  MPI_Bcast(by_tag.data(), static_cast<int>(by_tag.size()), MPI_DOUBLE, 0, world);
-
-  const tagint *tag = atom->tag;
-  const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    for (int c = 0; c < NCOL; ++c) result[i][c] = 0.0;
-    if (!(mask[i] & groupbit)) continue;
-    for (int c = 0; c < 4; ++c) result[i][c] = by_tag[4 * (tag[i] - 1) + c];
-  }
+  granwave::spread_by_tag(lmp, by_tag, NCOL, groupbit, result);
 }
 
 /* ---------------------------------------------------------------------- */

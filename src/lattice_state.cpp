@@ -117,3 +117,15 @@ granwave::LatticeState granwave::gather_lattice_state(LAMMPS *lmp, PairHertzLatt
   }
   return state;
 }
+
+void granwave::spread_by_tag(LAMMPS *lmp, std::vector<double> &by_tag, int ncol, int groupbit,
+                             double **rows)
+{
+  MPI_Bcast(by_tag.data(), static_cast<int>(by_tag.size()), MPI_DOUBLE, 0, lmp->world);
+  const tagint *tag = lmp->atom->tag;
+  const int *mask = lmp->atom->mask;
+  for (int i = 0; i < lmp->atom->nlocal; ++i) {
+    const double *values = &by_tag[static_cast<size_t>(ncol) * (tag[i] - 1)];
+    for (int c = 0; c < ncol; ++c) rows[i][c] = (mask[i] & groupbit) ? values[c] : 0.0;
+  }
+}

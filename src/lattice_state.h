@@ -39,6 +39,13 @@ struct LatticeState {
 LatticeState gather_lattice_state(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairHertzLattice *pair,
                                   const LAMMPS_NS::FixWallDrive *drive, const char *who);
 
+// The results of proc 0, ncol values per atom ID (by_tag[ncol (ID - 1) + c],
+// significant on proc 0 only), sent to every proc and written into the rows
+// of its atoms: rows[i][c] for the atoms in groupbit, 0 for the others.
+// Collective.
+void spread_by_tag(LAMMPS_NS::LAMMPS *lmp, std::vector<double> &by_tag, int ncol, int groupbit,
+                   double **rows);
+
 }    // namespace granwave
 
 #endif

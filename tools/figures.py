@@ -123,7 +123,7 @@ def _colour_norm(values):
     return Normalize(finite.min(), finite.max()), None, None
 
 
-def _bead_map(ax, fig, g, values, label, cmap, norm, ticks=None, tick_format=None):
+def bead_map(ax, fig, g, values, label, cmap, norm, ticks=None, tick_format=None):
     """Each bead a disc of its diameter at its real position (the odd rows'
     half-diameter offset kept); NaN values (held components) are left out."""
     ok = np.isfinite(values)
@@ -141,8 +141,7 @@ def _bead_map(ax, fig, g, values, label, cmap, norm, ticks=None, tick_format=Non
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
-    bar = fig.colorbar(discs, ax=ax, label=label, shrink=0.8, ticks=ticks, format=tick_format)
-    return bar
+    fig.colorbar(discs, ax=ax, label=label, shrink=0.8, ticks=ticks, format=tick_format)
 
 
 def amplitude_maps(out, name, title, g):
@@ -154,7 +153,7 @@ def amplitude_maps(out, name, title, g):
     for ax, col, comp in zip(axes, ("ax_amp", "ay_amp"), "xy"):
         a = np.where(g[col] > 0, g[col], np.nan)
         norm, ticks, fmt = _colour_norm(a)
-        _bead_map(ax, fig, g, a, "|a_%s| (m/s^2)" % comp, "viridis", norm, ticks, fmt)
+        bead_map(ax, fig, g, a, "|a_%s| (m/s^2)" % comp, "viridis", norm, ticks, fmt)
         ax.set_title("%s-acceleration amplitude at the drive frequency" % comp, fontsize=9)
     fig.suptitle(title, fontsize=10)
     return _save(fig, out, name)
@@ -172,7 +171,7 @@ def phase_maps(out, name, title, g):
         rel = np.where(g[amp] > 0, np.angle(np.exp(1j * (g[col] - np.pi))), np.nan)
         reach = np.nanmax(np.abs(rel)) if np.isfinite(rel).any() else np.pi
         limit = min(np.pi, np.ceil(max(reach, 1e-3) * 10) / 10)
-        _bead_map(ax, fig, g, rel, "phase of a_%s - wall's (rad)" % comp, "twilight_shifted",
+        bead_map(ax, fig, g, rel, "phase of a_%s - wall's (rad)" % comp, "twilight_shifted",
                   Normalize(-limit, limit))
         ax.set_title("%s-acceleration phase relative to the driven wall (range +-%.1f rad)"
                      % (comp, limit), fontsize=9)
@@ -186,10 +185,10 @@ def displacement_velocity(out, g, t):
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
     disp = g["c_disp[4]"] * 1e6
-    _bead_map(axes[0], fig, g, disp, "|displacement| (um)", "magma", Normalize(0, disp.max()))
+    bead_map(axes[0], fig, g, disp, "|displacement| (um)", "magma", Normalize(0, disp.max()))
     axes[0].set_title("displacement from equilibrium, t = %.3f s" % t, fontsize=9)
     speed = np.hypot(g["vx"], g["vy"])
-    _bead_map(axes[1], fig, g, speed * 1e3, "|v| (mm/s)", "Blues", Normalize(0, speed.max() * 1e3))
+    bead_map(axes[1], fig, g, speed * 1e3, "|v| (mm/s)", "Blues", Normalize(0, speed.max() * 1e3))
     ny, nx = speed.shape
     s = (slice(None, None, max(1, ny // 16)), slice(None, None, max(1, nx // 16)))
     axes[1].quiver(g["x"][s] * MM, g["y"][s] * MM, g["vx"][s], g["vy"][s], color="k",

@@ -79,10 +79,10 @@ def figure(path, columns, diff, per_bead):
     import matplotlib.pyplot as plt
     g = {"x": columns["x"], "y": columns["y"], "diameter": columns["diameter"]}
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
-    figures._bead_map(axes[0], fig, g, diff, "|a_lock-in - a_linear| (m/s^2)", "magma",
+    figures.bead_map(axes[0], fig, g, diff, "|a_lock-in - a_linear| (m/s^2)", "magma",
                       Normalize(0, diff.max()))
     axes[0].set_title("lock-in minus linear response", fontsize=9)
-    figures._bead_map(axes[1], fig, g, per_bead, "bonds that open and close", "Blues",
+    figures.bead_map(axes[1], fig, g, per_bead, "bonds that open and close", "Blues",
                       Normalize(0, max(per_bead.max(), 1)))
     axes[1].set_title("contacts that open and close during one drive cycle", fontsize=9)
     fig.savefig(path, dpi=110, bbox_inches="tight")
