@@ -22,7 +22,6 @@
 #include "memory.h"
 #include "update.h"
 
-#include <algorithm>
 #include <cmath>
 #include <mpi.h>
 
@@ -82,7 +81,7 @@ void ComputeLinearModes::solve()
 
   // proc 0: the modes; per atom ID the 2 nmodes shape values
   std::vector<double> by_tag(2 * nmodes * static_cast<size_t>(atom->map_tag_max), 0.0);
-  int solved = 1;
+  int solved = 1, unstable = 0;
   if (comm->me == 0) {
     const double w = 2.0 * M_PI * target;
     // below every mode for FREQ 0 (w^2 = 0 may be one: a floating bead)
@@ -93,7 +92,10 @@ void ComputeLinearModes::solve()
                                      state.dof, nmodes, w2, modes) ? 1 : 0;
     if (solved) {
       for (int j = 0; j < nmodes; ++j) {
-        array[j][0] = std::sqrt(std::max(modes.w2[j], 0.0)) / (2.0 * M_PI);
+        // w^2 < 0, an unstable mode, as a negative frequency: never clipped to 0
+        const double w2j = modes.w2[j];
+        array[j][0] = std::copysign(std::sqrt(std::fabs(w2j)), w2j) / (2.0 * M_PI);
+        if (w2j < 0.0) ++unstable;
         array[j][1] = granwave::participation_ratio(modes.shape.col(j), state.dof);
         for (int k = 0; k < state.natoms(); ++k)
           for (int d = 0; d < 2; ++d)
@@ -101,6 +103,11 @@ void ComputeLinearModes::solve()
       }
       utils::logmesg(lmp, "Compute linear/modes: {} modes near {} Hz of {} atoms in {:.3g} s\n",
                      nmodes, target, state.natoms(), MPI_Wtime() - start);
+      if (unstable)
+        error->warning(FLERR,
+                       "Compute linear/modes: {} of the {} modes have w^2 < 0 (negative "
+                       "frequencies): the frozen lattice is unstable along them",
+                       unstable, nmodes);
     }
   }
   MPI_Bcast(&solved, 1, MPI_INT, 0, world);

@@ -4,7 +4,11 @@ of 1 mm, overlap 1e-6 m, ends held): the four lowest modes, and the four
 nearest the middle between modes 20 and 21, have the analytic frequencies
 f_j = sqrt(k/m) sin(j pi / (2 L)) / pi, k = 1.5 Y sqrt(R/2) sqrt(d),
 L = 39, to 1e-9, and the participation ratio of a sine over the 38 free
-beads, 2 L / (3 (L - 1)); serial and on 2 ranks.
+beads, 2 L / (3 (L - 1)); serial and on 2 ranks. With the beads free
+across the chain (-var yfree 1) the compressed chain is unstable: the
+lowest four are transverse with w^2 = -(4 f / (r m)) sin^2(j pi / (2 L)),
+f the contact force, r the bead spacing, j = 4 ... 1, reported as negative
+frequencies -sqrt(-w^2) / (2 pi) to 1e-9, with a WARNING.
 
 usage: check_linear_modes.py   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import math
@@ -16,28 +20,40 @@ import deckcheck as dc
 D, Y, L = 1e-3, 8.2e7, 39
 R, d = D / 2, D - 0.999 * D
 m = 2500 * math.pi / 6 * D ** 3
-k = 1.5 * Y * math.sqrt(R / 2) * math.sqrt(d)
+g = Y * math.sqrt(R / 2)
+k = 1.5 * g * math.sqrt(d)
+f_contact = g * d ** 1.5
 
 
 def f(j):
     return 2 * math.sqrt(k / m) * math.sin(j * math.pi / (2 * L)) / (2 * math.pi)
 
 
+def f_transverse(j):
+    """-sqrt(-w^2) / (2 pi) of the compressed chain's transverse mode j"""
+    return -2 * math.sqrt(f_contact / (0.999 * D * m)) * math.sin(j * math.pi / (2 * L)) / (2 * math.pi)
+
+
 mid = math.sqrt(0.5 * (f(20) ** 2 + f(21) ** 2))
+cases = [(0, 0, [f(j) for j in range(1, 5)]),
+         (mid, 0, [f(j) for j in range(19, 23)]),
+         (0, 1, [f_transverse(j) for j in (4, 3, 2, 1)])]
 with tempfile.TemporaryDirectory() as tmp:
-    for freq, first in ((0, 1), (mid, 19)):
+    for freq, yfree, want in cases:
         for np_ in (1, 2):
-            log = dc.run("linear_modes.lmp", tmp, np_, freq="%.17g" % freq)
-            row = re.search(r"^\s*Step\s+c_modes.*\n(?:Compute linear/modes.*\n)?\s*0\s+(.*)$", log,
-                            re.M)
+            log = dc.run("linear_modes.lmp", tmp, np_, freq="%.17g" % freq, yfree=yfree)
+            row = re.search(r"^\s*Step\s+c_modes.*\n(?:(?:Compute linear/modes|WARNING).*\n)*"
+                            r"\s*0\s+(.*)$", log, re.M)
             assert row, log[-2000:]
             values = [float(v) for v in row.group(1).split()]
             got, pr = values[:4], values[4:]
-            want = [f(first + j) for j in range(4)]
-            print("near %.6g Hz, np %d: %s (analytic %s), participation %s"
-                  % (freq, np_, ["%.10g" % v for v in got], ["%.10g" % v for v in want], pr))
+            print("near %.6g Hz, yfree %d, np %d: %s (analytic %s), participation %s"
+                  % (freq, yfree, np_, ["%.10g" % v for v in got], ["%.10g" % v for v in want], pr))
             for a, b in zip(got, want):
-                assert abs(a - b) < 1e-9 * b, (a, b)
+                assert abs(a - b) < 1e-9 * abs(b), (a, b)
             for p in pr:
                 assert abs(p - 2 * L / (3 * (L - 1))) < 1e-9, p
+            unstable = re.search(r"WARNING: Compute linear/modes: (\d+) of the 4 modes have w\^2 < 0",
+                                 log)
+            assert (int(unstable.group(1)) if unstable else 0) == (4 if yfree else 0), log[-2000:]
 print("PASS")
