@@ -250,10 +250,11 @@ def drive_rows(res, sc):
         pe, px = d["peaks_x_early"], d["peaks_x"]
         persist = d["peak_persistence"]
         row("the distribution and size of the peaks still change with time (%s)" % key,
-            "x peaks: %d at t = %s s, %d at t = %s s; residual IPR %s -> %s; %s of the late "
-            "peaks within 2 beads of an early one"
+            "x peaks: %d at t = %s s, %d at t = %s s; residual IPR %s -> %s; %s"
             % (pe["n_peaks"], _f(d["time_early"], 4), px["n_peaks"], _f(d["time"], 4),
-               _f(pe["ipr_residual"]), _f(px["ipr_residual"]), _f(persist, 2)),
+               _f(pe["ipr_residual"]), _f(px["ipr_residual"]),
+               "%.0f %% of the late peaks within 2 beads of an early one" % (100 * persist)
+               if px["n_peaks"] else "no late peaks"),
             "**%s**: no peaks in the last window" % UNDECIDED if not px["n_peaks"] else
             _verdict(persist < 0.5, "fewer than half of the peaks stayed",
                      "at least half of the peaks stayed"))
