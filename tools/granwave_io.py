@@ -3,6 +3,7 @@
 that the analyses share.
 
   read_dump(path)    last snapshot of a LAMMPS text dump: (step, {column: array}), sorted by id
+  read_frames(path)  every snapshot of one: (steps, {column: array[frame, atom]}), sorted by id
   read_front(path)   fix ave/time vector file of compute wave/front: (steps, x[frame, row])
   read_speed(path)   in.pulse's per-row fix front/speed table: (row, v, v_error, samples)
   read_local(path)   dump local of compute contact/local: (id1, id2, overlap, force, angle) rows
@@ -33,6 +34,25 @@ def read_dump(path):
     data = np.loadtxt(lines[start + 1:], ndmin=2)
     data = data[np.argsort(data[:, columns.index("id")])]
     return step, {c: data[:, k] for k, c in enumerate(columns)}
+
+
+def read_frames(path):
+    """Every snapshot of a text dump of a fixed set of atoms as (steps,
+    {column: array[frame, atom]}), each frame's rows sorted by id."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    heads = [i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
+    columns = lines[heads[0]].split()[2:]
+    natoms = int(lines[heads[0] - 5])
+    steps = np.array([int(lines[i - 7]) for i in heads])
+    data = np.empty((len(heads), natoms, len(columns)))
+    for k, i in enumerate(heads):
+        if lines[i].split()[2:] != columns or int(lines[i - 5]) != natoms:
+            raise ValueError("%s: snapshot %d has other atoms or columns" % (path, k))
+        frame = np.array(" ".join(lines[i + 1:i + 1 + natoms]).split(), dtype=float)
+        frame = frame.reshape(natoms, len(columns))
+        data[k] = frame[np.argsort(frame[:, columns.index("id")])]
+    return steps, {c: data[:, :, j] for j, c in enumerate(columns)}
 
 
 def read_front(path):

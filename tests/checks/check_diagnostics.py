@@ -19,18 +19,6 @@ import deckcheck as dc
 mode, inputs = sys.argv[1], sys.argv[2]
 
 
-def read_frames(path):
-    """All snapshots of a text dump: steps and an (nframes, natoms, ncol) array."""
-    lines = open(path).read().splitlines()
-    steps, frames, i = [], [], 0
-    while i < len(lines):
-        n = int(lines[i + 3])
-        steps.append(int(lines[i + 1]))
-        frames.append([[float(v) for v in line.split()] for line in lines[i + 9:i + 9 + n]])
-        i += 9 + n
-    return np.array(steps), np.array(frames)
-
-
 def read_local(path):
     """The entries of a dump local (tools/granwave_io) sorted by their first two columns."""
     a = dc.granwave_io.read_local(path)
@@ -47,7 +35,7 @@ def check_front():
             speeds.append((float(line[2]), float(line[4]), float(line[6])))
         a1 = open(os.path.join(tmp, "row1.front")).read()
         a2 = open(os.path.join(tmp, "row2.front")).read()
-        steps, frames = read_frames(os.path.join(tmp, "row1.dump"))
+        steps, frames = dc.granwave_io.read_frames(os.path.join(tmp, "row1.dump"))
     assert a1 == a2, "front vector with np 2 differs from serial"
     assert speeds[0] == speeds[1], "front speed with np 2 differs from serial"
     v_front, v_err, nsamples = speeds[0]
@@ -56,7 +44,7 @@ def check_front():
     # threshold (linear interpolation between frames), fitted against its
     # position over the same 20-80 % window
     t = steps * dt
-    x = frames[:, :, 1]
+    x = frames["x"]
     u = x - x[0]
     x0 = x[0]
     window = (x0 >= 0.2 * nx * D) & (x0 <= 0.8 * nx * D)
