@@ -59,3 +59,7 @@ granwave_error_cases(linear_response linear_response.lmp
 granwave_deck_check(linear_modes check_linear_modes.py)
 granwave_error_cases(linear_modes linear_modes.lmp
     "negative_freq|FREQ -5 must be >= 0|freq=-5")
+# inputs/in.modes as shipped on settled packings: its dumps' columns,
+# M-orthonormal shapes, held components at rest, np 2 = serial.
+granwave_deck_check(modes_deck check_modes_deck.py ${PROJECT_SOURCE_DIR}/inputs
+                    ${PROJECT_SOURCE_DIR}/tools)

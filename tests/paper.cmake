@@ -27,3 +27,6 @@ granwave_error_cases(drive_error drive_bad.lmp
 # tools/linear_compare.py (drive against linear response) on planted maps.
 add_test(NAME linear_compare_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_linear_compare.py
          ${PROJECT_SOURCE_DIR}/tools)
+# tools/modes.py (a drive's field projected on the modes) on planted modes.
+add_test(NAME modes_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_modes_tool.py
+         ${PROJECT_SOURCE_DIR}/tools)
