@@ -59,7 +59,17 @@ granwave_error_cases(linear_response linear_response.lmp
 granwave_deck_check(linear_modes check_linear_modes.py)
 granwave_error_cases(linear_modes linear_modes.lmp
     "negative_freq|FREQ -5 must be >= 0|freq=-5")
+
 # inputs/in.modes as shipped on settled packings: its dumps' columns,
 # M-orthonormal shapes, held components at rest, np 2 = serial.
 granwave_deck_check(modes_deck check_modes_deck.py ${PROJECT_SOURCE_DIR}/inputs
                     ${PROJECT_SOURCE_DIR}/tools)
+
+# inputs/in.dispersion + tools/dispersion.py: the periodic triangular
+# lattice's branches against the analytic ones, serial and np 2; bad input.
+granwave_deck_check(dispersion check_dispersion.py ${PROJECT_SOURCE_DIR}/inputs
+                    ${PROJECT_SOURCE_DIR}/tools)
+granwave_error_cases(dispersion_bad ../../inputs/in.dispersion
+    "nx|NX a multiple of 3 .* not NX = 25, NY = 24|NX=25"
+    "ny|NY even .* not NX = 24, NY = 5|NY=5"
+    "overlap|needs 0 < overlap < D = 1.0e-3, not 0|overlap=0")
