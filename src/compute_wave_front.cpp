@@ -31,8 +31,8 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeWaveFront::ComputeWaveFront(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pe(nullptr), subtract_static(1), have_static(0), index_row(-1),
-    index_static(-1)
+    Compute(lmp, narg, arg), pe(nullptr), subtract_static(1), have_first(0), threshold(0.0),
+    index_row(-1), index_static(-1), index_x0(-1)
 {
   if (narg < 4)
     error->all(FLERR, "Illegal compute wave/front command: expected c_ID of a per-atom energy");
@@ -54,6 +54,11 @@ ComputeWaveFront::ComputeWaveFront(LAMMPS *lmp, int narg, char **arg) :
         subtract_static = 0;
       else
         error->all(FLERR, "Illegal compute wave/front static {}: must be yes or no", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "threshold") == 0) {
+      threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (threshold <= 0.0)
+        error->all(FLERR, "Compute wave/front threshold {} must be > 0 (distance units)",
+                   arg[iarg + 1]);
     } else
       error->all(FLERR, "Illegal compute wave/front command: unknown keyword {}", arg[iarg]);
   }
@@ -74,7 +79,9 @@ ComputeWaveFront::ComputeWaveFront(LAMMPS *lmp, int narg, char **arg) :
   id_store = std::string("WAVE_FRONT_") + id;
   name_row = id_store + "_row";
   name_static = id_store + "_static";
-  modify->add_fix(fmt::format("{} all property/atom d_{} d_{}", id_store, name_row, name_static));
+  name_x0 = id_store + "_x0";
+  modify->add_fix(fmt::format("{} all property/atom d_{} d_{} d_{}", id_store, name_row,
+                              name_static, name_x0));
   find_store();
   assign_rows(0.5 * std::sqrt(3.0) * diameter);
 
@@ -97,7 +104,8 @@ void ComputeWaveFront::find_store()
   int flag, cols;
   index_row = atom->find_custom(name_row.c_str(), flag, cols);
   index_static = atom->find_custom(name_static.c_str(), flag, cols);
-  if (index_row < 0 || index_static < 0)
+  index_x0 = atom->find_custom(name_x0.c_str(), flag, cols);
+  if (index_row < 0 || index_static < 0 || index_x0 < 0)
     error->all(FLERR, "Compute wave/front {}: its fix property/atom {} was deleted", id, id_store);
 }
 
@@ -178,10 +186,15 @@ void ComputeWaveFront::compute_vector()
   double *estatic = atom->dvector[index_static];
   const int nlocal = atom->nlocal;
 
-  // the first invocation's elastic energy is the static one
-  if (subtract_static && !have_static) {
-    for (int i = 0; i < nlocal; i++) estatic[i] = (mask[i] & groupbit) ? epot[i] : 0.0;
-    have_static = 1;
+  // the first invocation's elastic energy is the static one, its x the origin
+  // of the displacements
+  if (!have_first) {
+    double *x0 = atom->dvector[index_x0];
+    for (int i = 0; i < nlocal; i++) {
+      estatic[i] = (subtract_static && (mask[i] & groupbit)) ? epot[i] : 0.0;
+      x0[i] = x[i][0];
+    }
+    have_first = 1;
   }
 
   // per row: largest energy, and among equal ones the lowest tag, so the
@@ -214,11 +227,35 @@ void ComputeWaveFront::compute_vector()
       xmine[r] = x[i][0];
   }
   MPI_Allreduce(xmine.data(), xfront.data(), size_vector, MPI_DOUBLE, MPI_SUM, world);
+  if (threshold > 0.0) lead();
+}
+
+/* ----------------------------------------------------------------------
+   the leading edge: per row, the largest x among the atoms displaced in x
+   by threshold or more since the first invocation (the maximum of x is the
+   same on any decomposition); a row where none is keeps the winner's x
+------------------------------------------------------------------------- */
+
+void ComputeWaveFront::lead()
+{
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const double *row = atom->dvector[index_row];
+  const double *x0 = atom->dvector[index_x0];
+  std::vector<double> xmine(size_vector, -DBL_MAX), xlead(size_vector);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int r = static_cast<int>(row[i]);
+    if ((mask[i] & groupbit) && r >= 0 && r < size_vector && x[i][0] - x0[i] >= threshold)
+      xmine[r] = std::max(xmine[r], x[i][0]);
+  }
+  MPI_Allreduce(xmine.data(), xlead.data(), size_vector, MPI_DOUBLE, MPI_MAX, world);
+  for (int r = 0; r < size_vector; r++)
+    if (xlead[r] > -DBL_MAX) xfront[r] = xlead[r];
 }
 
 /* ---------------------------------------------------------------------- */
 
 double ComputeWaveFront::memory_usage()
 {
-  return 6.0 * size_vector * sizeof(double) + static_cast<double>(atom->nmax) * sizeof(double);
+  return 6.0 * size_vector * sizeof(double) + 3.0 * atom->nmax * sizeof(double);
 }

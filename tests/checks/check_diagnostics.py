@@ -2,7 +2,9 @@
 """Scene checks of the in-situ diagnostics with the launcher, serial and
 mpirun -np 2 (each must equal serial to round-off).
   front    a single row, step at one end: fix front/speed's velocity equals
-           the speed of the displacement front tracked directly (1 %)
+           the speed of the displacement front tracked directly (1 %), for
+           the most energetic bead and for the leading bead displaced by
+           half the step (compute wave/front threshold), one bead apart
   contacts contact/local on 16 x 8 packings of inputs/: exact bond counts;
            perfect lattice: no horizontal bond carries force; settled mono:
            horizontal forces small; polydisperse: most horizontal bonds load
@@ -27,39 +29,50 @@ def read_local(path):
 
 def check_front():
     nx, D, A, dt, every = 64, 1e-3, 0.01, 5e-7, 10
-    speeds = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for np_ in (1, 2):
-            log = dc.run("front_row.lmp", tmp, np_, NX=nx, out="row%d" % np_)
-            line = [l for l in log.splitlines() if l.startswith("front speed")][-1].split()
-            speeds.append((float(line[2]), float(line[4]), float(line[6])))
-        a1 = open(os.path.join(tmp, "row1.front")).read()
-        a2 = open(os.path.join(tmp, "row2.front")).read()
-        steps, frames = dc.granwave_io.read_frames(os.path.join(tmp, "row1.dump"))
-    assert a1 == a2, "front vector with np 2 differs from serial"
-    assert speeds[0] == speeds[1], "front speed with np 2 differs from serial"
-    v_front, v_err, nsamples = speeds[0]
+    fronts = {}
+    for lead in (0, 0.5):
+        speeds = []
+        with tempfile.TemporaryDirectory() as tmp:
+            for np_ in (1, 2):
+                log = dc.run("front_row.lmp", tmp, np_, NX=nx, out="row%d" % np_, frontat=lead)
+                line = [l for l in log.splitlines() if l.startswith("front speed")][-1].split()
+                speeds.append((float(line[2]), float(line[4]), float(line[6])))
+            a1 = open(os.path.join(tmp, "row1.front")).read()
+            a2 = open(os.path.join(tmp, "row2.front")).read()
+            fronts[lead] = dc.granwave_io.read_front(os.path.join(tmp, "row1.front"))[1][:, 0]
+            steps, frames = dc.granwave_io.read_frames(os.path.join(tmp, "row1.dump"))
+        assert a1 == a2, "front vector with np 2 differs from serial"
+        assert speeds[0] == speeds[1], "front speed with np 2 differs from serial"
+        v_front, v_err, nsamples = speeds[0]
 
-    # direct tracking: the time each bead's displacement first exceeds the
-    # threshold (linear interpolation between frames), fitted against its
-    # position over the same 20-80 % window
-    t = steps * dt
-    x = frames["x"]
-    u = x - x[0]
-    x0 = x[0]
-    window = (x0 >= 0.2 * nx * D) & (x0 <= 0.8 * nx * D)
-    for fraction in (0.25, 0.5):
-        thr = fraction * A * D
-        arrival = []
-        for k in np.nonzero(window)[0]:
-            hit = np.nonzero(u[:, k] > thr)[0][0]
-            f = (thr - u[hit - 1, k]) / (u[hit, k] - u[hit - 1, k])
-            arrival.append(t[hit - 1] + f * (t[hit] - t[hit - 1]))
-        v_track = np.polyfit(arrival, x0[window], 1)[0]
-        rel = abs(v_front - v_track) / v_track
-        print("front/speed %.4f +- %.3f m/s (%d samples), tracked at %.2f A: %.4f m/s, rel. diff %.2e"
-              % (v_front, v_err, nsamples, fraction, v_track, rel))
-        assert rel < 0.01, "front speed differs from direct tracking by more than 1 %"
+        # direct tracking: the time each bead's displacement first exceeds the
+        # threshold (linear interpolation between frames), fitted against its
+        # position over the same 20-80 % window
+        t = steps * dt
+        x = frames["x"]
+        u = x - x[0]
+        x0 = x[0]
+        window = (x0 >= 0.2 * nx * D) & (x0 <= 0.8 * nx * D)
+        for fraction in (0.25, 0.5):
+            thr = fraction * A * D
+            arrival = []
+            for k in np.nonzero(window)[0]:
+                hit = np.nonzero(u[:, k] > thr)[0][0]
+                f = (thr - u[hit - 1, k]) / (u[hit, k] - u[hit - 1, k])
+                arrival.append(t[hit - 1] + f * (t[hit] - t[hit - 1]))
+            v_track = np.polyfit(arrival, x0[window], 1)[0]
+            rel = abs(v_front - v_track) / v_track
+            print("front (%s) / speed %.4f +- %.3f m/s (%d samples), tracked at %.2f A: %.4f m/s, "
+                  "rel. diff %.2e" % ("leading bead displaced by %g A" % lead if lead else
+                                      "most energetic bead", v_front, v_err, nsamples, fraction,
+                                      v_track, rel))
+            assert rel < 0.01, "front speed differs from direct tracking by more than 1 %"
+    # a bead reaches half the step just after its energy peaks: the two
+    # fronts differ, by at most one bead
+    ahead = fronts[0.5] - fronts[0]
+    print("leading displaced bead ahead of the most energetic one by %.2f ... %.2f D"
+          % (ahead.min() / D, ahead.max() / D))
+    assert np.abs(ahead).max() < 1.01 * D and np.abs(ahead).max() > 0.5 * D
 
 
 def settle(tmp, disperse):
