@@ -15,11 +15,20 @@ granwave_deck_check(packing_constructions check_packings.py ${PROJECT_SOURCE_DIR
 granwave_error_cases(packing_bad ../../inputs/in.packing
     "construction|construction must be sites, spaced or deposit, not lattice|construction=lattice"
     "spacing|spacing must be at least 1|construction=spaced|spacing=0.99")
+
 # inputs/in.static: the settled packings' static equilibria (forces below
 # 1e-13 N, at rest to 1e-24 J per bead), serial and np 2; bad input.
 granwave_deck_check(static_equilibrium check_static.py ${PROJECT_SOURCE_DIR}/inputs)
 granwave_error_cases(static_bad ../../inputs/in.static
     "engine|in.static needs -var engine granwave .pair hertz/lattice., not stock|engine=stock")
+
+# in.pulse's front option; tools/regime.py (b against the amplitude over the
+# static overlap) on planted sweeps (no LAMMPS run).
+granwave_error_cases(pulse_bad ../../inputs/in.pulse
+    "frontat|in.pulse frontat must be 0 .* not 1.5|frontat=1.5")
+add_test(NAME regime_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_regime_tool.py
+         ${PROJECT_SOURCE_DIR}/tools)
+
 # tools/gaps.py finds a planted slip line (no LAMMPS run).
 add_test(NAME gaps_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_gaps.py
          ${PROJECT_SOURCE_DIR}/tools)
