@@ -5,6 +5,7 @@ against the analytic branches of the lattice of the measured contacts.
 
   tools/dispersion.py DUMP [--dt 1e-6] [--Y 8.2e7] [--D 1e-3] [--rho 2500]
                       [--figure PNG] [--json FILE]
+  tools/dispersion.py DUMP --bonds DUMP.bonds [--bands 4] [--figure PNG] [--json FILE]
 
 Wave vectors of the periodic box on the two symmetry lines: along x (a
 bond direction; Gamma-K-M) q = 2 pi n / Lx, n = 1 ... NX, and along y
@@ -24,7 +25,17 @@ vector the measured and analytic frequencies, then the largest relative
 deviation per branch, the long-wavelength sound speeds (smallest q along
 x) and their ratio (sqrt 3 in the continuum limit of the triangular
 lattice), and the highest frequency, at the M points (sqrt(6 k/m) / 2 pi
-without the geometric term f/a: longitudinal along y, transverse along x)."""
+without the geometric term f/a: longitudinal along y, transverse along x).
+
+With --bonds (in.dispersion -var scene packing: a packing between walls,
+under gravity): the rows in --bands bands of depth; per band and q = n pi
+/ L along x (L between the wall beads, n = 1 ... NX - 1) the displacements
+projected on sin(q (x - x_wall)), x longitudinal, y transverse, drift
+removed, peaks chosen on the velocity's spectrum; analytic: the same
+dynamical matrix with the band's mean tangent stiffness 1.5 f/d per bond
+direction (0 for open bonds) from the bonds file. Prints per band the
+stiffnesses, the sound speeds (slope over q a 0.1-0.4) measured and
+analytic, and the median relative deviation over the wave vectors."""
 import argparse
 import json
 import os
@@ -40,10 +51,12 @@ BONDS = np.array([[1.0, 0.0], [0.5, np.sqrt(3) / 2], [-0.5, np.sqrt(3) / 2]])
 
 def branches(q, a, k, f, m):
     """Angular frequencies (longitudinal, transverse) of wave vector q (2,)
-    on a symmetry line; an imaginary frequency (D < 0) as a negative one."""
+    on a symmetry line; an imaginary frequency (D < 0) as a negative one.
+    k and f: one value for every bond, or one per bond direction of BONDS."""
     dyn = np.zeros((2, 2))
-    for e in BONDS:
-        dyn += (2 / m) * (1 - np.cos(a * q @ e)) * (k * np.outer(e, e) - f / a * (np.eye(2) - np.outer(e, e)))
+    for e, kj, fj in zip(BONDS, np.broadcast_to(k, 3), np.broadcast_to(f, 3)):
+        dyn += (2 / m) * (1 - np.cos(a * q @ e)) * (kj * np.outer(e, e)
+                                                     - fj / a * (np.eye(2) - np.outer(e, e)))
     w2, vec = np.linalg.eigh(dyn)
     along = np.argmax(np.abs(vec.T @ (q / np.linalg.norm(q))))
     w = np.sign(w2) * np.sqrt(np.abs(w2))
@@ -57,18 +70,33 @@ def contact(Y, D, a):
     return 1.5 * g * np.sqrt(d), g * d ** 1.5
 
 
-def peak_frequency(signal, dt, pad=8):
+def peak_frequency(signal, dt, pad=8, detrend=False):
     """Frequency (Hz) of the largest peak of |F(f)|^2 + |F(-f)|^2 of a complex
-    series (Hann window), and the folded spectrum over f >= 0."""
+    series (Hann window), and the folded spectrum over f >= 0. detrend (a
+    packing's displacements): the straight-line fit removed first (the drift
+    of floppy modes), and the peak chosen on the spectrum times f^2, the
+    velocity's, which white initial velocities spread evenly over the modes
+    (then located on the displacement's own spectrum, unbiased by f^2)."""
     n = len(signal)
+    if detrend:
+        t = np.arange(n)
+        signal = signal - np.polyval(np.polyfit(t, signal.real, 1), t) \
+            - 1j * np.polyval(np.polyfit(t, signal.imag, 1), t)
     spec = np.fft.fft(signal * np.hanning(n), pad * n)
     power = np.abs(spec) ** 2
     freqs = np.fft.fftfreq(pad * n, dt)
     half = pad * n // 2
     folded = power[:half].copy()
     folded[1:] += power[::-1][:half - 1]
-    j = int(np.argmax(folded[1:-1])) + 1
-    lo, mid, hi = np.log(folded[j - 1:j + 2])
+    if detrend:
+        weighted = folded * freqs[:half] ** 2
+        j = int(np.argmax(weighted[1:-1])) + 1
+        near = slice(max(j - pad, 1), min(j + pad + 1, half - 1))
+        j = max(near.start + int(np.argmax(folded[near])), 2)
+        folded = weighted
+    else:
+        j = int(np.argmax(folded[1:-1])) + 1
+    lo, mid, hi = np.log(folded[j - 1:j + 2] / (freqs[j - 1:j + 2] ** 2 if detrend else 1))
     shift = 0.5 * (lo - hi) / (lo - 2 * mid + hi)
     return (j + shift) * (freqs[1] - freqs[0]), freqs[:half], folded
 
@@ -100,6 +128,128 @@ def measure(steps, frames, dt, D):
             out.append(dict(direction=direction, n=n, q=float(np.linalg.norm(q)), f_L=fl, f_T=ft,
                             freqs=freqs, power_L=pl, power_T=pt))
     return dict(nx=nx, ny=ny, a=a, duration=float(sample * (len(steps) - 1))), out
+
+
+def band_stiffness(bonds, band_of_id, nbands):
+    """Per band (both beads in it) and bond direction of BONDS (horizontal,
+    60 and 120 degrees): the mean tangent stiffness 1.5 f / d of the loaded
+    bonds' force f and overlap d (0 for the open ones, counted in the mean)
+    and the mean force."""
+    angle, d, force = bonds[:, 4], bonds[:, 2], bonds[:, 3]
+    cls = np.where((angle < 30) | (angle >= 150), 0, np.where(angle < 90, 1, 2))
+    b1, b2 = band_of_id[bonds[:, 0].astype(int)], band_of_id[bonds[:, 1].astype(int)]
+    k = np.where(d > 0, 1.5 * force / np.where(d > 0, d, 1), 0.0)
+    out = []
+    for b in range(nbands):
+        sel = (b1 == b) & (b2 == b)
+        out.append((np.array([k[sel & (cls == j)].mean() for j in range(3)]),
+                    np.array([force[sel & (cls == j)].mean() for j in range(3)])))
+    return out
+
+
+def measure_packing(steps, frames, dt, D, bonds, nbands):
+    """Bands of rows of a packing between walls: per band its depth range and
+    stiffnesses, and per wave vector q = n pi / L along x (n = 1 ... NX - 1,
+    L between the wall beads) the peaks of the displacements projected on
+    sin(q (x - x_wall)), x for longitudinal, y for transverse."""
+    x0, y0 = frames["x"][0], frames["y"][0]
+    ux, uy = frames["c_disp[1]"], frames["c_disp[2]"]
+    row = np.round((y0 - y0.min()) / (np.sqrt(3) / 2 * D)).astype(int)
+    nrows = row.max() + 1
+    band = np.minimum(row * nbands // nrows, nbands - 1)
+    band_of_id = np.full(int(frames["id"][0].max()) + 1, -1)
+    band_of_id[frames["id"][0].astype(int)] = band
+    stiff = band_stiffness(bonds, band_of_id, nbands)
+    sample = dt * (steps[1] - steps[0])
+    xl, length = x0.min(), x0.max() - x0.min()
+    ncols = int(np.sum(row == 0))
+    out = []
+    for b in range(nbands):
+        sel = band == b
+        rows_b = np.unique(row[sel])
+        geom = dict(band=b, rows=(int(rows_b.min()), int(rows_b.max())),
+                    depth=((nrows - 1 - rows_b.max()) * np.sqrt(3) / 2 * D,
+                           (nrows - 1 - rows_b.min()) * np.sqrt(3) / 2 * D),
+                    k=stiff[b][0], f=stiff[b][1], spectra=[])
+        for n in range(1, ncols):
+            q = n * np.pi / length
+            wave = np.sin(q * (x0[sel] - xl))
+            fl, freqs, pl = peak_frequency(ux[:, sel] @ wave, sample, detrend=True)
+            ft, _, pt = peak_frequency(uy[:, sel] @ wave, sample, detrend=True)
+            geom["spectra"].append(dict(n=n, q=q, f_L=fl, f_T=ft, freqs=freqs, power_L=pl,
+                                        power_T=pt))
+        out.append(geom)
+    return out
+
+
+def packing_report(bands, D, m, figure_path=None):
+    """Per band: measured against the band's analytic branches (its mean
+    stiffness per bond direction), the median relative deviation over the
+    wave vectors, and the sound speeds at the smallest q."""
+    table = []
+    for g in bands:
+        dev = {"L": [], "T": []}
+        rows = []
+        for r in g["spectra"]:
+            wl, wt = branches(np.array([r["q"], 0.0]), D, g["k"], g["f"], m)
+            al, at = wl / (2 * np.pi), wt / (2 * np.pi)
+            dev["L"].append(r["f_L"] / al - 1)
+            dev["T"].append(r["f_T"] / at - 1)
+            rows.append(dict(n=r["n"], qa=r["q"] * D, f_L=r["f_L"], f_L_analytic=al,
+                             f_T=r["f_T"], f_T_analytic=at))
+        # sound speeds: the slope of w = c q through 0 over q a in [0.1, 0.4],
+        # above the lowest wave vectors' few cycles and below the dispersion
+        low = [r for r in rows if 0.1 <= r["qa"] <= 0.4]
+        qs = np.array([r["qa"] / D for r in low])
+
+        def speed(key):
+            w = 2 * np.pi * np.array([r[key] for r in low])
+            return float(qs @ w / (qs @ qs))
+        entry = dict(band=g["band"], rows=g["rows"], depth=g["depth"], k=list(g["k"]),
+                     f=list(g["f"]), c_L=speed("f_L"), c_L_analytic=speed("f_L_analytic"),
+                     c_T=speed("f_T"), c_T_analytic=speed("f_T_analytic"),
+                     median_dev_L=float(np.median(np.abs(dev["L"]))),
+                     median_dev_T=float(np.median(np.abs(dev["T"]))), branches=rows)
+        table.append(entry)
+        print("band %d (rows %d-%d, depth %.1f-%.1f D): k %s N/m (horizontal, 60, 120 degrees); "
+              "c_L %.2f m/s (analytic %.2f), c_T %.2f m/s (analytic %.2f) over q a 0.1-0.4; "
+              "median |deviation| L %.3f, T %.3f over %d wave vectors"
+              % (g["band"], g["rows"][0], g["rows"][1], g["depth"][0] / D, g["depth"][1] / D,
+                 np.array2string(g["k"], precision=1), entry["c_L"], entry["c_L_analytic"],
+                 entry["c_T"], entry["c_T_analytic"], entry["median_dev_L"],
+                 entry["median_dev_T"], len(rows)))
+    if figure_path:
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, len(bands), figsize=(3.6 * len(bands), 3.8),
+                                 layout="constrained", squeeze=False, sharey=True)
+        for ax, g, t in zip(axes[0], bands, table):
+            q = np.array([r["q"] for r in g["spectra"]]) * D
+            freqs = g["spectra"][0]["freqs"] / 1e3
+            image = np.array([r["power_L"] / r["power_L"].max() + r["power_T"] / r["power_T"].max()
+                              for r in g["spectra"]]).T
+            dq = q[1] - q[0]
+            ax.imshow(np.log10(np.maximum(image, 1e-8)), origin="lower", aspect="auto",
+                      cmap="Greys", vmin=-6, vmax=0.3,
+                      extent=(q[0] - dq / 2, q[-1] + dq / 2, freqs[0], freqs[-1]))
+            ax.plot(q, [r["f_L_analytic"] / 1e3 for r in t["branches"]], "C0-", lw=1,
+                    label="analytic, L")
+            ax.plot(q, [r["f_T_analytic"] / 1e3 for r in t["branches"]], "C3-", lw=1,
+                    label="analytic, T")
+            ax.plot(q, [r["f_L"] / 1e3 for r in t["branches"]], "C0o", ms=2, mfc="none",
+                    label="measured, L")
+            ax.plot(q, [r["f_T"] / 1e3 for r in t["branches"]], "C3s", ms=2, mfc="none",
+                    label="measured, T")
+            top = max(max(r["f_L_analytic"], r["f_T_analytic"]) for r in t["branches"]) / 1e3
+            ax.set_ylim(0, 1.3 * top)
+            ax.set_xlabel("q a (along x)")
+            ax.set_title("rows %d-%d, depth %.0f-%.0f D" % (g["rows"][0], g["rows"][1],
+                                                           g["depth"][0] / D, g["depth"][1] / D),
+                         fontsize=8)
+        axes[0][0].set_ylabel("frequency (kHz)")
+        axes[0][0].legend(fontsize=6, loc="upper left")
+        fig.savefig(figure_path, dpi=110)
+        plt.close(fig)
+    return table
 
 
 def figure(path, rows, geom):
@@ -150,6 +300,9 @@ def main():
     ap.add_argument("--Y", type=float, default=8.2e7, help="Hertz constant (Pa; in.params)")
     ap.add_argument("--D", type=float, default=1e-3, help="bead diameter (m; in.params)")
     ap.add_argument("--rho", type=float, default=2500.0, help="bead density (kg/m^3; in.params)")
+    ap.add_argument("--bonds", metavar="FILE", help="a packing between walls (in.dispersion "
+                    "-var scene packing): its DUMP.bonds, for the bands' stiffnesses")
+    ap.add_argument("--bands", type=int, default=4, help="with --bonds: bands of rows (default 4)")
     ap.add_argument("--figure", metavar="PNG", help="spectra and branches against q")
     ap.add_argument("--json", metavar="FILE", help="the measured and analytic frequencies")
     a = ap.parse_args()
@@ -158,6 +311,14 @@ def main():
     if missing or len(steps) < 16:
         sys.exit("ERROR: %s needs the columns x y c_disp[1] c_disp[2] and 16 snapshots or more "
                  "(a dump of inputs/in.dispersion)" % a.dump)
+    if a.bonds:
+        bands = measure_packing(steps, frames, a.dt, a.D, granwave_io.read_local(a.bonds),
+                                a.bands)
+        table = packing_report(bands, a.D, a.rho * np.pi / 6 * a.D ** 3, a.figure)
+        if a.json:
+            with open(a.json, "w") as f:
+                json.dump(table, f, indent=1)
+        return 0
     geom, rows = measure(steps, frames, a.dt, a.D)
     geom["k"], geom["f"] = contact(a.Y, a.D, geom["a"])
     geom["m"] = a.rho * np.pi / 6 * a.D ** 3

@@ -10,7 +10,11 @@ sqrt(6 k/m) and sqrt(2 k/m), the K point sqrt(4.5 k/m) twice. Then the run
 geometric term (f/a softens the transverse stiffness by 1.1e-4: the
 measurement is 10 times closer to the branch with it than to the one
 without); the ratio of the sound speeds at the smallest q within 2e-3 of
-sqrt 3; on 2 ranks the same frequencies to 1e-8.
+sqrt 3; on 2 ranks the same frequencies to 1e-8. Then the scene of a
+gravity packing (32 x 16 mono, in.packing, in.equilibrate, in.static, then
+in.dispersion -var scene packing): its bonds file lists the packing's
+bonds, and the branches along x follow those of its measured stiffnesses
+per bond direction (median deviation below 0.3; 0.14 and 0.13 measured).
 
 usage: check_dispersion.py INPUTS_DIR TOOLS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN)"""
 import json
@@ -60,4 +64,19 @@ assert abs(s["ratio"] - np.sqrt(3)) < 2e-3, s
 for b1, b2 in zip(r["branches"], results[2]["branches"]):
     for key in ("f_L", "f_T"):
         assert abs(b1[key] - b2[key]) < 1e-8 * b1[key], (b1, b2)
+with tempfile.TemporaryDirectory() as tmp:
+    kw = dict(inputs=inputs, NX=32, NY=16, engine="granwave")
+    for deck in ("in.packing", "in.equilibrate", "in.static"):
+        dc.run(os.path.join(inputs, deck), tmp, 1, **kw)
+    dc.run(os.path.join(inputs, "in.dispersion"), tmp, 1, inputs=inputs, scene="packing",
+           nsteps=8192, out="p.dump", **{"in": "static.restart"})
+    bonds = dc.granwave_io.read_local(os.path.join(tmp, "p.dump.bonds"))
+    assert len(bonds) == 16 * 31 + 15 * 63, len(bonds)
+    out = subprocess.run([sys.executable, os.path.join(tools, "dispersion.py"),
+                          os.path.join(tmp, "p.dump"), "--bonds", os.path.join(tmp, "p.dump.bonds"),
+                          "--bands", "1", "--json", os.path.join(tmp, "p.json")],
+                         capture_output=True, text=True, check=True).stdout
+    print("gravity packing:", out.strip())
+    band = json.load(open(os.path.join(tmp, "p.json")))[0]
+assert band["median_dev_L"] < 0.3 and band["median_dev_T"] < 0.3, band
 print("PASS")
