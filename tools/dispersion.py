@@ -36,7 +36,6 @@ dynamical matrix with the band's mean tangent stiffness 1.5 f/d per bond
 direction (0 for open bonds) from the bonds file. Prints per band the
 stiffnesses, the sound speeds (slope over q a 0.1-0.4) measured and
 analytic, and the median relative deviation over the wave vectors."""
-import argparse
 import json
 import os
 import sys
@@ -45,6 +44,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import granwave_io  # noqa: E402
+import module_help  # noqa: E402
 
 BONDS = np.array([[1.0, 0.0], [0.5, np.sqrt(3) / 2], [-0.5, np.sqrt(3) / 2]])
 
@@ -292,9 +292,7 @@ def figure(path, rows, geom):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap = module_help.parser(__doc__)
     ap.add_argument("dump", metavar="DUMP", help="the dump of inputs/in.dispersion")
     ap.add_argument("--dt", type=float, default=1e-6, help="the run's time step (s; in.params)")
     ap.add_argument("--Y", type=float, default=8.2e7, help="Hertz constant (Pa; in.params)")

@@ -15,7 +15,6 @@ open and close, stay open; per bead the number of its bonds that open and
 close, its Pearson correlation with the bead's difference |T - L| (x and y
 together); --figure draws the two maps side by side at the beads'
 positions."""
-import argparse
 import glob
 import os
 import sys
@@ -24,6 +23,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import granwave_io  # noqa: E402
+import module_help  # noqa: E402
 
 
 def compare(columns):
@@ -90,9 +90,7 @@ def figure(path, columns, diff, per_bead):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap = module_help.parser(__doc__)
     ap.add_argument("dumps", nargs="+", metavar="DUMP")
     ap.add_argument("--bonds", metavar="GLOB", help="the local dumps of one drive cycle")
     ap.add_argument("--figure", metavar="PNG", help="with --bonds: the difference and the "

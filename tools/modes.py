@@ -21,7 +21,6 @@ report finds them (tools/drive.py peaks) and, for each, the mode with the
 largest fraction of its weight within 2 beads of it. --figure draws the
 drive's amplitude, the mode with the largest share, the most localised
 modes and the lowest mode, each at the beads' positions."""
-import argparse
 import json
 import os
 import re
@@ -32,6 +31,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import drive       # noqa: E402
 import granwave_io  # noqa: E402
+import module_help  # noqa: E402
 
 
 def read_table(path):
@@ -159,9 +159,7 @@ def figure(path, columns, phi, modes, amp, nloc):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap = module_help.parser(__doc__)
     ap.add_argument("prefix", metavar="PREFIX", help="PREFIX.txt and PREFIX.dump of in.modes")
     ap.add_argument("--drive", metavar="DUMP", help="a drive's lock-in dump (same bead IDs)")
     ap.add_argument("--peaks", type=int, metavar="NX",

@@ -1,9 +1,19 @@
-"""What the modules of tools/ say when run directly: they have no command
-line of their own (tools/paper, tools/packings, tools/front.py and
-tools/gaps.py are the command lines). `python3 tools/MODULE.py [--help]`
+"""What the modules of tools/ say when run directly (and the parser of the
+commands that document themselves in their docstring): they have no command
+line of their own (tools/paper, tools/packings and the executable .py files
+are the command lines). `python3 tools/MODULE.py [--help]`
 prints the module's summary and which command uses it, and exits 0; any
 other argument is an error (exit 2)."""
+import argparse
 import sys
+
+
+def parser(doc):
+    """The argument parser of a command of tools/ whose module docstring is
+    its help: the first paragraph the description, the rest the epilog."""
+    return argparse.ArgumentParser(description=doc.split("\n\n")[0],
+                                   formatter_class=argparse.RawDescriptionHelpFormatter,
+                                   epilog=doc.split("\n\n", 1)[1])
 
 
 def main(doc, use):

@@ -20,7 +20,6 @@ the mean front velocity, and A D over the mean static overlap of the loaded
 inclined bonds (their smallest and largest row means too): the continuum
 law b = 1/6 holds where the pulse is small against the static overlap;
 the paper's flat profile is b near 0."""
-import argparse
 import glob
 import json
 import os
@@ -35,6 +34,7 @@ ROOT = os.path.dirname(TOOLS)
 sys.path.insert(0, TOOLS)
 import analysis     # noqa: E402
 import granwave_io  # noqa: E402
+import module_help  # noqa: E402
 
 FRONTS = ("energy", "displacement")
 AMPLITUDES = "1e-6,1e-5,1e-4,1e-3,0.003,0.01,0.02,0.04"
@@ -177,9 +177,7 @@ def figure(path, result):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap = module_help.parser(__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="the sweep's LAMMPS runs into DIR")
     r.add_argument("dir", metavar="DIR")

@@ -76,9 +76,7 @@ def check_front():
 
 
 def settle(tmp, disperse):
-    kw = dict(inputs=inputs, NX=16, NY=8, disperse=disperse, engine="granwave")
-    dc.run(os.path.join(inputs, "in.packing"), tmp, 1, **kw)
-    dc.run(os.path.join(inputs, "in.equilibrate"), tmp, 1, **kw)
+    dc.settle(tmp, inputs, NX=16, NY=8, disperse=disperse)
 
 
 def network(tmp, np_, restart, out):

@@ -65,9 +65,7 @@ for b1, b2 in zip(r["branches"], results[2]["branches"]):
     for key in ("f_L", "f_T"):
         assert abs(b1[key] - b2[key]) < 1e-8 * b1[key], (b1, b2)
 with tempfile.TemporaryDirectory() as tmp:
-    kw = dict(inputs=inputs, NX=32, NY=16, engine="granwave")
-    for deck in ("in.packing", "in.equilibrate", "in.static"):
-        dc.run(os.path.join(inputs, deck), tmp, 1, **kw)
+    dc.settle(tmp, inputs, ("in.packing", "in.equilibrate", "in.static"), NX=32, NY=16)
     dc.run(os.path.join(inputs, "in.dispersion"), tmp, 1, inputs=inputs, scene="packing",
            nsteps=8192, out="p.dump", **{"in": "static.restart"})
     bonds = dc.granwave_io.read_local(os.path.join(tmp, "p.dump.bonds"))

@@ -24,9 +24,7 @@ import modes  # noqa: E402
 NMODES, D, RHO = 6, 1e-3, 2500.0
 for disperse in ("mono", "poly"):
     with tempfile.TemporaryDirectory() as tmp:
-        kw = dict(inputs=inputs, NX=16, NY=8, disperse=disperse, engine="granwave")
-        dc.run(os.path.join(inputs, "in.packing"), tmp, 1, **kw)
-        dc.run(os.path.join(inputs, "in.equilibrate"), tmp, 1, **kw)
+        dc.settle(tmp, inputs, NX=16, NY=8, disperse=disperse)
         tables = {}
         for np_ in (1, 2):
             out = "modes%d" % np_

@@ -27,9 +27,7 @@ def largest_ke(tmp, restart, np_=1):
 
 for disperse in ("mono", "poly"):
     with tempfile.TemporaryDirectory() as tmp:
-        kw = dict(inputs=inputs, NX=16, NY=8, disperse=disperse, engine="granwave")
-        dc.run(os.path.join(inputs, "in.packing"), tmp, 1, **kw)
-        dc.run(os.path.join(inputs, "in.equilibrate"), tmp, 1, **kw)
+        dc.settle(tmp, inputs, NX=16, NY=8, disperse=disperse)
         states = {}
         for np_ in (1, 2):
             log = dc.run(os.path.join(inputs, "in.static"), tmp, np_, inputs=inputs,

@@ -19,6 +19,14 @@ MPIRUN = shlex.split(os.environ.get("GRANWAVE_MPIRUN", "mpirun"))
 DECKS = os.path.join(ROOT, "tests", "decks")
 
 
+def settle(cwd, inputs, decks=("in.packing", "in.equilibrate"), **variables):
+    """A packing of inputs/ in CWD, serial, with the granwave engine: each of
+    DECKS (in.packing and in.equilibrate; add in.static for a static one) with
+    -var inputs INPUTS and the VARIABLES (NX, NY, disperse, ...)."""
+    for deck in decks:
+        run(os.path.join(inputs, deck), cwd, 1, inputs=inputs, engine="granwave", **variables)
+
+
 def run(deck, cwd, np_=1, env=None, **variables):
     """Run DECK (a file in tests/decks) in CWD with -var NAME VALUE for
     each keyword and ENV (a dict) added to the environment; return the log
