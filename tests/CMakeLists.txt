@@ -131,7 +131,7 @@ function(granwave_error_cases prefix deck)
                        stdbuf -o0 ${GRANWAVE_UPSTREAM_LMP}
                        -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_scene.lmp
                        -log none -var plugin $<TARGET_FILE:granwaveplugin>
-                       -var scene ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck}
+                       -var wrapped ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck}
                        -var decks ${CMAKE_CURRENT_SOURCE_DIR}/decks
                        -var inputs ${PROJECT_SOURCE_DIR}/inputs ${vars})
       set_tests_properties(${prefix}_${name}_upstream PROPERTIES WORKING_DIRECTORY ${rundir})

@@ -23,7 +23,7 @@ with tempfile.TemporaryDirectory() as tmp:
         raise AssertionError("GRANWAVE_NO_BUILTIN=1 still has the built-in styles")
     except RuntimeError as err:
         assert "Unrecognized pair style 'hertz/lattice'" in str(err), str(err)
-    log = dc.run("plugin_scene.lmp", tmp, plugin=plugin, scene=scene, inputs=inputs,
+    log = dc.run("plugin_scene.lmp", tmp, plugin=plugin, wrapped=scene, inputs=inputs,
                  out="plugin.dump")
     for style in ("pair style plugin hertz/lattice", "fix style plugin gear5",
                   "fix style plugin wall/drive", "fix style plugin LATTICE_BONDS"):
