@@ -105,11 +105,17 @@ def kinetic_energy(d):
     return 0.5 * d["mass"] * (d["vx"] ** 2 + d["vy"] ** 2)
 
 
+def horizontal(angle):
+    """The bonds along the rows, by their direction in [0, 180) degrees (the
+    others lie along the 60 and 120 degree lines)."""
+    return (angle < 30) | (angle > 150)
+
+
 def contact_stats(bonds, y_of_id, D):
     """Contact network claims (Fig. 1) from compute contact/local rows
     (id1 id2 overlap force angle) and bead heights by id."""
     angle, force, overlap = bonds[:, 4], bonds[:, 3], bonds[:, 2]
-    hor = (angle < 30) | (angle > 150)
+    hor = horizontal(angle)
     fh, fd = force[hor], force[~hor]
     mean_d = fd[fd > 0].mean()
     # mean horizontal overlap and force in the lower and upper half of the

@@ -43,6 +43,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import analysis     # noqa: E402
 import granwave_io  # noqa: E402
 import module_help  # noqa: E402
 
@@ -101,6 +102,14 @@ def peak_frequency(signal, dt, pad=8, detrend=False):
     return (j + shift) * (freqs[1] - freqs[0]), freqs[:half], folded
 
 
+def sample_spacing(steps, dt):
+    """Time between snapshots (s); a ValueError unless they are evenly spaced."""
+    every = np.diff(steps)
+    if (every != every[0]).any():
+        raise ValueError("snapshots are not evenly spaced in steps")
+    return dt * every[0]
+
+
 def measure(steps, frames, dt, D):
     """Lattice geometry and, per wave vector, the measured spectra: (geometry
     dict, list of dicts with direction, n, q, measured f_L, f_T, spectra)."""
@@ -111,10 +120,7 @@ def measure(steps, frames, dt, D):
     ny = idx.shape[0]
     a = float(np.mean(np.diff(x0[idx], axis=1)))
     lx, ly = nx * a, ny * a * np.sqrt(3) / 2
-    every = np.diff(steps)
-    if (every != every[0]).any():
-        raise ValueError("snapshots are not evenly spaced in steps")
-    sample = dt * every[0]
+    sample = sample_spacing(steps, dt)
     out = []
     for direction, length, count, unit in (("x", lx, nx, np.array([1.0, 0.0])),
                                            ("y", ly, ny // 2, np.array([0.0, 1.0]))):
@@ -136,7 +142,7 @@ def band_stiffness(bonds, band_of_id, nbands):
     bonds' force f and overlap d (0 for the open ones, counted in the mean)
     and the mean force."""
     angle, d, force = bonds[:, 4], bonds[:, 2], bonds[:, 3]
-    cls = np.where((angle < 30) | (angle >= 150), 0, np.where(angle < 90, 1, 2))
+    cls = np.where(analysis.horizontal(angle), 0, np.where(angle < 90, 1, 2))
     b1, b2 = band_of_id[bonds[:, 0].astype(int)], band_of_id[bonds[:, 1].astype(int)]
     k = np.where(d > 0, 1.5 * force / np.where(d > 0, d, 1), 0.0)
     out = []
@@ -160,7 +166,7 @@ def measure_packing(steps, frames, dt, D, bonds, nbands):
     band_of_id = np.full(int(frames["id"][0].max()) + 1, -1)
     band_of_id[frames["id"][0].astype(int)] = band
     stiff = band_stiffness(bonds, band_of_id, nbands)
-    sample = dt * (steps[1] - steps[0])
+    sample = sample_spacing(steps, dt)
     xl, length = x0.min(), x0.max() - x0.min()
     ncols = int(np.sum(row == 0))
     out = []
@@ -219,37 +225,48 @@ def packing_report(bands, D, m, figure_path=None):
                  entry["c_T"], entry["c_T_analytic"], entry["median_dev_L"],
                  entry["median_dev_T"], len(rows)))
     if figure_path:
-        import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, len(bands), figsize=(3.6 * len(bands), 3.8),
-                                 layout="constrained", squeeze=False, sharey=True)
-        for ax, g, t in zip(axes[0], bands, table):
-            q = np.array([r["q"] for r in g["spectra"]]) * D
-            freqs = g["spectra"][0]["freqs"] / 1e3
-            image = np.array([r["power_L"] / r["power_L"].max() + r["power_T"] / r["power_T"].max()
-                              for r in g["spectra"]]).T
-            dq = q[1] - q[0]
-            ax.imshow(np.log10(np.maximum(image, 1e-8)), origin="lower", aspect="auto",
-                      cmap="Greys", vmin=-6, vmax=0.3,
-                      extent=(q[0] - dq / 2, q[-1] + dq / 2, freqs[0], freqs[-1]))
-            ax.plot(q, [r["f_L_analytic"] / 1e3 for r in t["branches"]], "C0-", lw=1,
-                    label="analytic, L")
-            ax.plot(q, [r["f_T_analytic"] / 1e3 for r in t["branches"]], "C3-", lw=1,
-                    label="analytic, T")
-            ax.plot(q, [r["f_L"] / 1e3 for r in t["branches"]], "C0o", ms=2, mfc="none",
-                    label="measured, L")
-            ax.plot(q, [r["f_T"] / 1e3 for r in t["branches"]], "C3s", ms=2, mfc="none",
-                    label="measured, T")
-            top = max(max(r["f_L_analytic"], r["f_T_analytic"]) for r in t["branches"]) / 1e3
-            ax.set_ylim(0, 1.3 * top)
-            ax.set_xlabel("q a (along x)")
-            ax.set_title("rows %d-%d, depth %.0f-%.0f D" % (g["rows"][0], g["rows"][1],
-                                                           g["depth"][0] / D, g["depth"][1] / D),
-                         fontsize=8)
-        axes[0][0].set_ylabel("frequency (kHz)")
-        axes[0][0].legend(fontsize=6, loc="upper left")
-        fig.savefig(figure_path, dpi=110)
-        plt.close(fig)
+        packing_figure(figure_path, bands, table, D)
     return table
+
+
+def spectrum_image(ax, q, spectra):
+    """Both branches' normalised spectra per wave vector (q a on x, kHz on y,
+    log grey scale) behind the points; the wave vectors' spacing."""
+    freqs = spectra[0]["freqs"] / 1e3
+    image = np.array([r["power_L"] / r["power_L"].max() + r["power_T"] / r["power_T"].max()
+                      for r in spectra]).T
+    dq = q[1] - q[0]
+    ax.imshow(np.log10(np.maximum(image, 1e-8)), origin="lower", aspect="auto", cmap="Greys",
+              vmin=-6, vmax=0.3, extent=(q[0] - dq / 2, q[-1] + dq / 2, freqs[0], freqs[-1]))
+    return dq
+
+
+def packing_figure(path, bands, table, D):
+    """Per band: spectra, measured and analytic branches along x."""
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(bands), figsize=(3.6 * len(bands), 3.8),
+                             layout="constrained", squeeze=False, sharey=True)
+    for ax, g, t in zip(axes[0], bands, table):
+        q = np.array([r["q"] for r in g["spectra"]]) * D
+        spectrum_image(ax, q, g["spectra"])
+        ax.plot(q, [r["f_L_analytic"] / 1e3 for r in t["branches"]], "C0-", lw=1,
+                label="analytic, L")
+        ax.plot(q, [r["f_T_analytic"] / 1e3 for r in t["branches"]], "C3-", lw=1,
+                label="analytic, T")
+        ax.plot(q, [r["f_L"] / 1e3 for r in t["branches"]], "C0o", ms=2, mfc="none",
+                label="measured, L")
+        ax.plot(q, [r["f_T"] / 1e3 for r in t["branches"]], "C3s", ms=2, mfc="none",
+                label="measured, T")
+        top = max(max(r["f_L_analytic"], r["f_T_analytic"]) for r in t["branches"]) / 1e3
+        ax.set_ylim(0, 1.3 * top)
+        ax.set_xlabel("q a (along x)")
+        ax.set_title("rows %d-%d, depth %.0f-%.0f D" % (g["rows"][0], g["rows"][1],
+                                                       g["depth"][0] / D, g["depth"][1] / D),
+                     fontsize=8)
+    axes[0][0].set_ylabel("frequency (kHz)")
+    axes[0][0].legend(fontsize=6, loc="upper left")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def figure(path, rows, geom):
@@ -260,13 +277,7 @@ def figure(path, rows, geom):
                                  (axes[1], "y", "q along y: Gamma - M")):
         sel = [r for r in rows if r["direction"] == direction]
         q = np.array([r["q"] for r in sel]) * geom["a"]
-        freqs = sel[0]["freqs"] / 1e3
-        image = np.array([r["power_L"] / r["power_L"].max() + r["power_T"] / r["power_T"].max()
-                          for r in sel]).T
-        dq = q[1] - q[0]
-        ax.imshow(np.log10(np.maximum(image, 1e-8)), origin="lower", aspect="auto", cmap="Greys",
-                  vmin=-6, vmax=0.3,
-                  extent=(q[0] - dq / 2, q[-1] + dq / 2, freqs[0], freqs[-1]))
+        dq = spectrum_image(ax, q, sel)
         qq = np.linspace(1e-3, q[-1], 400)
         unit = np.array([1.0, 0.0]) if direction == "x" else np.array([0.0, 1.0])
         w = np.array([branches(v / geom["a"] * unit, geom["a"], geom["k"], geom["f"], geom["m"])

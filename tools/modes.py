@@ -85,10 +85,9 @@ def drive_field(columns, freq):
     return -np.array(a) / (2 * np.pi * freq) ** 2
 
 
-def summary(freq, pr, phi, columns, D, rho, u=None):
+def summary(freq, pr, phi, columns, D, mass, u=None):
     """One dict per mode: frequency, participation, core size and centre (D),
     largest-amplitude bead (id, x/D, y/D), share of the drive."""
-    mass = rho * np.pi / 6 * columns["diameter"] ** 3
     share = shares(phi, mass, u) if u is not None else [None] * len(freq)
     out = []
     for j in range(len(freq)):
@@ -101,7 +100,7 @@ def summary(freq, pr, phi, columns, D, rho, u=None):
     return out
 
 
-def peak_modes(phi, mass, columns, dcol, nx, radius=2):
+def peak_modes(phi, mass, dcol, nx, radius=2):
     """Per peak of the drive's x amplitude (drive.peaks on the lattice grid):
     (row, column, residual, mode index, the mode's weight fraction within
     radius beads of the peak)."""
@@ -172,6 +171,8 @@ def main():
     ap.add_argument("--figure", metavar="PNG")
     ap.add_argument("--json", metavar="FILE", help="the per-mode table as JSON")
     a = ap.parse_args()
+    if a.peaks and not a.drive:
+        ap.error("--peaks needs --drive")
     freq, pr = read_table(a.prefix + ".txt")
     _, columns = granwave_io.read_dump(a.prefix + ".dump")
     phi = shapes(columns, len(freq))
@@ -182,7 +183,8 @@ def main():
             sys.exit("ERROR: %s has other beads than %s.dump" % (a.drive, a.prefix))
         u = drive_field(dcol, a.freq)
         amp = np.sqrt((np.abs(u) ** 2).sum(0)) * (2 * np.pi * a.freq) ** 2
-    modes = summary(freq, pr, phi, columns, a.D, a.rho, u)
+    mass = a.rho * np.pi / 6 * columns["diameter"] ** 3
+    modes = summary(freq, pr, phi, columns, a.D, mass, u)
     for m in modes:
         print("%10.4f Hz  participation %.4g  core %6d beads at (%.1f, %.1f) D  top bead %d%s"
               % (m["freq"], m["participation"], m["core"], m["centre"][0], m["centre"][1],
@@ -193,10 +195,7 @@ def main():
         "" if u is None else "; the drive's field: %.3f in these modes, %.3f in the largest"
         % (sum(m["share"] for m in modes), max(m["share"] for m in modes))))
     if a.peaks:
-        if not a.drive:
-            ap.error("--peaks needs --drive")
-        mass = a.rho * np.pi / 6 * columns["diameter"] ** 3
-        found = peak_modes(phi, mass, columns, dcol, a.peaks)
+        found = peak_modes(phi, mass, dcol, a.peaks)
         print("%d peaks of the drive's x amplitude above %g x its trend" % (len(found), drive.PEAK))
         for r, c, res, j, frac in found:
             print("  peak at (row %d, column %d), %.1f x trend: mode %.2f Hz has the most weight "

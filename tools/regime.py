@@ -81,7 +81,7 @@ def overlaps(bonds, y_of_id, D):
     """Mean overlap of the loaded inclined bonds, and the smallest and largest
     of their means per row (row of the lower bead)."""
     angle, overlap = bonds[:, 4], bonds[:, 2]
-    sel = ~((angle < 30) | (angle > 150)) & (overlap > 0)
+    sel = ~analysis.horizontal(angle) & (overlap > 0)
     y = np.minimum(y_of_id[bonds[sel, 0].astype(int)], y_of_id[bonds[sel, 1].astype(int)])
     rows = np.round((y - y.min()) / (analysis.ROW * D)).astype(int)
     means = np.array([overlap[sel][rows == r].mean() for r in np.unique(rows)])

@@ -17,6 +17,7 @@ import tempfile
 import numpy as np
 
 import deckcheck as dc
+import analysis  # noqa: E402  (tools/, on the path through deckcheck)
 
 mode, inputs = sys.argv[1], sys.argv[2]
 
@@ -87,7 +88,7 @@ def network(tmp, np_, restart, out):
 
 def classify(bonds):
     angle = bonds[:, 4]
-    horizontal = (angle < 30) | (angle > 150)
+    horizontal = analysis.horizontal(angle)
     return bonds[horizontal, 3], bonds[~horizontal, 3]
 
 
