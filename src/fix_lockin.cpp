@@ -15,6 +15,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -33,7 +34,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), tstart(0.0), accel_fix(nullptr), last_step(-1), cycle(-1), ncycles(0),
+    Fix(lmp, narg, arg), tstart(0.0), accel_fix(nullptr), signal_compute(nullptr), last_step(-1), cycle(-1), ncycles(0),
     nsamples(0.0), nsamples_partial(0.0), sums(nullptr), result(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal fix lockin command: expected FREQ");
@@ -48,10 +49,17 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "start") == 0) {
       tstart = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (tstart < 0.0) error->all(FLERR, "Illegal fix lockin command: start must be >= 0");
-    } else if (strcmp(arg[iarg], "accel") == 0) {
-      if (strncmp(arg[iarg + 1], "f_", 2) != 0 || !arg[iarg + 1][2])
-        error->all(FLERR, "Illegal fix lockin accel {}: must be f_ID", arg[iarg + 1]);
-      id_accel = &arg[iarg + 1][2];
+    } else if (strcmp(arg[iarg], "accel") == 0 || strcmp(arg[iarg], "signal") == 0) {
+      // accel f_ID is signal f_ID; signal also takes a compute (c_ID)
+      const bool accel = arg[iarg][0] == 'a';
+      const char *v = arg[iarg + 1];
+      const bool ok = (strncmp(v, "f_", 2) == 0 || (!accel && strncmp(v, "c_", 2) == 0)) && v[2];
+      if (!ok)
+        error->all(FLERR, "Illegal fix lockin {} {}: must be {}", arg[iarg], v,
+                   accel ? "f_ID" : "c_ID or f_ID");
+      if (!id_signal.empty())
+        error->all(FLERR, "Illegal fix lockin command: accel or signal given twice");
+      id_signal = v;
     } else
       error->all(FLERR, "Illegal fix lockin command: unknown keyword {}", arg[iarg]);
     iarg += 2;
@@ -107,16 +115,25 @@ void FixLockin::init()
                1.0 / freq);
 
   accel_fix = nullptr;
-  if (!id_accel.empty()) {
-    const int ifix = modify->find_fix(id_accel);
-    if (ifix < 0) error->all(FLERR, "Fix lockin: fix {} does not exist", id_accel);
+  signal_compute = nullptr;
+  if (id_signal[0] == 'c') {
+    const std::string cid = id_signal.substr(2);
+    const int icompute = modify->find_compute(cid);
+    if (icompute < 0) error->all(FLERR, "Fix lockin: compute {} does not exist", cid);
+    signal_compute = modify->compute[icompute];
+    if (!signal_compute->peratom_flag || signal_compute->size_peratom_cols < 2)
+      error->all(FLERR, "Fix lockin: compute {} has no per-atom array with x and y columns",
+                 cid);
+  } else if (id_signal[0] == 'f') {
+    const std::string fid = id_signal.substr(2);
+    const int ifix = modify->find_fix(fid);
+    if (ifix < 0) error->all(FLERR, "Fix lockin: fix {} does not exist", fid);
     accel_fix = modify->fix[ifix];
     if (!accel_fix->peratom_flag || accel_fix->size_peratom_cols < 2)
-      error->all(FLERR, "Fix lockin: fix {} has no per-atom array with x and y columns",
-                 id_accel);
+      error->all(FLERR, "Fix lockin: fix {} has no per-atom array with x and y columns", fid);
     if (accel_fix->peratom_freq != 1)
       error->all(FLERR, "Fix lockin: fix {} does not update its per-atom array every step",
-                 id_accel);
+                 fid);
   } else {
     accel_fix = default_accel();
     if (!accel_fix && !atom->rmass_flag && !atom->mass_setflag)
@@ -213,7 +230,18 @@ void FixLockin::sample()
     for (int b = 0; b < NB; b++) s[b] += ax * basis[b];
     for (int b = 0; b < NB; b++) s[NB + b] += ay * basis[b];
   };
-  if (accel_fix) {
+  if (signal_compute) {
+    modify->clearstep_compute();
+    if (!(signal_compute->invoked_flag & Compute::INVOKED_PERATOM)) {
+      signal_compute->compute_peratom();
+      signal_compute->invoked_flag |= Compute::INVOKED_PERATOM;
+    }
+    // a compute that tallies during the force evaluation must know it is due
+    modify->addstep_compute(update->ntimestep + 1);
+    double *const *value = signal_compute->array_atom;
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & gbit) add(i, value[i][0], value[i][1]);
+  } else if (accel_fix) {
     double *const *accel = accel_fix->array_atom;
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & gbit) add(i, accel[i][0], accel[i][1]);
@@ -322,7 +350,7 @@ granwave::RestartArgs FixLockin::restart_args() const
       .choice("group", igroup, granwave::group_choices(group->names, group->ngroup))
       .number("frequency", freq)
       .number("start", tstart)
-      .text("accel", id_accel.empty() ? "" : "f_" + id_accel);
+      .text("signal", id_signal);
 }
 
 /* ---------------------------------------------------------------------- */

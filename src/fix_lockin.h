@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    granwave: fix lockin, per-atom amplitude and phase of the x and y
-   acceleration at a drive frequency, from least-squares sums accumulated
+   acceleration (or of another per-atom signal) at a drive frequency, from least-squares sums accumulated
    over whole drive cycles (Melin, PRE 49, 2353 (1994), Figs. 6, 7, 10, 11).
    See doc/fix_lockin.rst.
 ------------------------------------------------------------------------- */
@@ -55,8 +55,9 @@ class FixLockin : public Fix {
   static constexpr int NRESULT = 6;    // amp_x phase_x amp_y phase_y mean_x mean_y
 
   double freq, omega, tstart;
-  std::string id_accel;            // fix whose per-atom array holds the accelerations
-  class Fix *accel_fix;
+  std::string id_signal;           // signal (or accel) f_ID or c_ID; "" for the default
+  class Fix *accel_fix;            // the signal's fix, or the default's fix gear5
+  class Compute *signal_compute;   // the signal's compute
   std::string id_accel_logged;     // the fix gear5 taken without accel, said once
   granwave::StepClock clock;       // t = 0 when the fix is defined
   bigint last_step;                // last sampled step, -1 if none

@@ -12,7 +12,7 @@ granwave_error_cases(restart_mismatch restart_mismatch.lmp
     "lockin_group|lockin lock: group: restart file all, this command left|lock2=left lockin 100 start 1e-5 accel f_integ"
     "lockin_frequency|frequency: restart file 100, this command 200|lock2=all lockin 200 start 1e-5 accel f_integ"
     "lockin_start|start: restart file 1e-05, this command 0|lock2=all lockin 100 accel f_integ"
-    "lockin_accel|accel: restart file another ID, this command [(]none[)]|lock2=all lockin 100 start 1e-5"
+    "lockin_accel|signal: restart file another ID, this command [(]none[)]|lock2=all lockin 100 start 1e-5"
     "front_speed_xwindow|front/speed speed: xwindow XHI: restart file 0.005, this command 0.006|speed2=all front/speed 5 c_front xwindow 1e-3 6e-3"
     "front_speed_no_xwindow|xwindow XLO: restart file 0.001|speed2=all front/speed 5 c_front"
     "front_speed_compute|front compute: restart file another ID, this command c_front2|speed2=all front/speed 5 c_front2 xwindow 1e-3 5e-3")

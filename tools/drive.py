@@ -13,18 +13,23 @@ import numpy as np
 from granwave_io import lattice
 
 LOCKIN = ("ax_amp", "ax_phase", "ay_amp", "ay_phase", "ax_mean", "ay_mean")
+# in.drive's lock-in of the displacement (fix disp*): its window means
+DISPLACEMENT = ("ux_amp", "ux_phase", "uy_amp", "uy_phase", "ux_mean", "uy_mean")
 PEAK = 3.0            # a peak: amplitude above PEAK times the smooth trend
 JUMP = np.pi / 2      # a sharp phase shift: neighbours' phases differ by more
 
 
 def lockin_maps(d, nx):
     """Per-bead columns of one of in.drive's window dumps on the lattice grid
-    [row, column]; the fix lockin columns f_ID[1..6] named as in LOCKIN."""
+    [row, column]; the columns of the fix lockin of the acceleration
+    (f_lock*[1..6]) named as in LOCKIN, those of the displacement
+    (f_disp*[1..6]) as in DISPLACEMENT."""
     idx = lattice(d["x"], d["y"], nx)
     out = {}
     for k in d:
-        m = re.match(r"f_\w+\[([1-6])\]$", k)
-        out[LOCKIN[int(m.group(1)) - 1] if m else k] = d[k][idx]
+        m = re.match(r"f_(lock|disp)\w*\[([1-6])\]$", k)
+        name = (LOCKIN if m.group(1) == "lock" else DISPLACEMENT)[int(m.group(2)) - 1] if m else k
+        out[name] = d[k][idx]
     return out
 
 

@@ -1,5 +1,5 @@
 // The in-situ diagnostics in LAMMPS, on any number of ranks: fix lockin on
-// prescribed accelerations, compute wave/front's rows and tie-break,
+// prescribed accelerations and displacements, compute wave/front's rows and tie-break,
 // compute contact/local on a uniformly compressed triangular lattice.
 
 #include "lammps_fixture.h"
@@ -128,6 +128,36 @@ TEST_F(LammpsTest, LockinReadsThePrescribedAccelerationOfAWall)
     EXPECT_EQ(r[2], 0.0);
   }
   EXPECT_EQ(nwall, NY / 2);
+}
+
+TEST_F(LammpsTest, LockinOfADisplacementGivesItsWindowMean)
+{
+  // fix move prescribes u_x = 1e-6 id sin(wt + 0.3 id) + 2e-7 id and
+  // u_y = 5e-7 sin(wt - 1) - 3e-7 exactly; fix lockin signal c_disp fits the
+  // displacement of compute displace/atom over whole cycles: its mean is the
+  // window-mean displacement, as in inputs/in.drive (from one cycle on: fix
+  // move leaves the atoms at rest at step 0, where u is not yet planted)
+  run(LATTICE);
+  run("variable w equal 2*PI*100\n"
+      "variable ux atom 1e-6*id*sin(v_w*time+0.3*id)+2e-7*id\n"
+      "variable uy atom 5e-7*sin(v_w*time-1)-3e-7\n"
+      "compute disp all displace/atom\n"
+      "fix move all move variable v_ux v_uy NULL NULL NULL NULL\n"
+      "fix lock all lockin 100 start 0.01 signal c_disp\n"
+      "run 2000");
+  EXPECT_EQ(evaluate(lmp, "f_lock[1]"), 5.0);
+  const auto out = gather(lmp, find_fix(lmp, "lock")->array_atom, 6);
+  ASSERT_EQ(out.size(), 6u * NX * NY);
+  for (int k = 0; k < NX * NY; k++) {
+    const double *r = &out[6 * k];
+    const int id = k + 1;
+    EXPECT_NEAR(r[0], 1e-6 * id, 1e-17 * id);
+    EXPECT_NEAR(wrap(r[1] - 0.3 * id), 0.0, 1e-9);
+    EXPECT_NEAR(r[2], 5e-7, 1e-17);
+    EXPECT_NEAR(r[3], -1.0, 1e-9);
+    EXPECT_NEAR(r[4], 2e-7 * id, 1e-17 * id);
+    EXPECT_NEAR(r[5], -3e-7, 1e-17);
+  }
 }
 
 TEST_F(LammpsTest, WaveFrontRowsAndDeterministicTieBreak)
