@@ -184,7 +184,7 @@ def displacement_velocity(out, g, t):
     field at the end of the drive."""
     fig, axes = plt.subplots(1, 2, figsize=(13.5, 4.2), layout="constrained")
     fig.get_layout_engine().set(wspace=0.08)
-    disp = g["c_disp[4]"] * 1e6
+    disp = g["d"] * 1e6
     bead_map(axes[0], fig, g, disp, "|displacement| (um)", "magma", Normalize(0, disp.max()))
     axes[0].set_title("displacement from equilibrium, t = %.3f s" % t, fontsize=9)
     speed = np.hypot(g["vx"], g["vy"])
@@ -196,6 +196,34 @@ def displacement_velocity(out, g, t):
     axes[1].set_title("velocity field (arrows: direction, subsampled), t = %.3f s" % t,
                       fontsize=9)
     return _save(fig, out, "fig8_displacement_velocity.png")
+
+
+def expansion(out, panels, courses, D):
+    """Fig. 8b: the window-mean y displacement of each bead in the last
+    window (mono and poly; the bottom row, held in y, left out), and the
+    expansion's time course: the mean y displacement once a cycle of the
+    quarter of the columns next to the driven wall and of the opposite
+    quarter (rows above the bottom). panels: [(label, grid)]; courses:
+    {label: (steps, t, near, far, all)}."""
+    fig, axes = plt.subplots(1, 3, figsize=(17, 4.2), layout="constrained",
+                             gridspec_kw=dict(width_ratios=(1, 1, 0.9)))
+    for ax, (label, g) in zip(axes, panels):
+        u = g["uy_mean"] / D
+        u = np.where(np.arange(u.shape[0])[:, None] > 0, u, np.nan)
+        lim = np.nanmax(np.abs(u)) or 1.0
+        bead_map(ax, fig, g, u, "window-mean y displacement (D)", "RdBu_r", Normalize(-lim, lim))
+        ax.set_title("%s: window-mean y displacement, last window" % label, fontsize=9)
+    ax = axes[-1]
+    for (label, (steps, t, near, far, whole)), ls in zip(courses.items(), ("-", "--")):
+        ax.plot(t, near, ls, color="C3", label=label + ": quarter next to the wall")
+        ax.plot(t, far, ls, color="C0", label=label + ": opposite quarter")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel("time since the drive started (s)")
+    ax.set_ylabel("mean y displacement (D)")
+    ax.set_title("expansion's time course (once a cycle, rows above the bottom)", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    return _save(fig, out, "fig8b_expansion.png")
 
 
 def decline(out, curves, D):

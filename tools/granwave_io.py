@@ -8,11 +8,22 @@ that the analyses share.
   read_speed(path)   in.pulse's per-row fix front/speed table: (row, v, v_error, samples)
   read_local(path)   dump local of compute contact/local: (id1, id2, overlap, force, angle) rows
   read_timestep(log) the time step a run used, from its LAMMPS log
+  read_course(path)  in.drive's .ycourse: (steps, t, near, far, all), one row per step
+  write_maps(path, windows, meta) / read_maps(path)
+                     a drive's window maps as compressed float32 (doc/figures/full/maps)
   lattice(x, y, nx)  atom indices as idx[row, column] (row 0 lowest, columns by x)
+  BadInput           what the readers raise for a file that is not what they expect
 """
+import json
+import zipfile
 import re
 
 import numpy as np
+
+
+class BadInput(ValueError):
+    """An output that is not what its reader expects (missing column, other
+    size, NaN, not the file it should be): the message names file and what."""
 
 
 def read_timestep(path):
@@ -73,6 +84,57 @@ def read_speed(path):
     """Per-row front velocity table of in.pulse (row 0 at the bottom)."""
     a = np.loadtxt(path, ndmin=2)
     return a[:, 0].astype(int), a[:, 1], a[:, 2], a[:, 3].astype(int)
+
+
+def read_course(path):
+    """in.drive's expansion time course: steps, t (s) and the mean y
+    displacement (D) of the near quarter, the far quarter and all columns.
+    A drive resumed from its restart file appends, and every chunk's start
+    repeats the line of its step: one row per step, the last written."""
+    a = np.loadtxt(path, comments="#", ndmin=2)
+    if a.shape[1] != 5 or not len(a):
+        raise BadInput("%s: expected rows of step t near far all" % path)
+    steps = a[:, 0].astype(np.int64)
+    keep = np.sort(len(steps) - 1 - np.unique(steps[::-1], return_index=True)[1])
+    a = a[keep]
+    return a[:, 0].astype(np.int64), a[:, 1], a[:, 2], a[:, 3], a[:, 4]
+
+
+def _planes(a):
+    """float32 values as their four byte planes (most significant first):
+    smooth fields compress far better so."""
+    return np.ascontiguousarray(a.astype("<f4").view(np.uint8).reshape(-1, 4)[:, ::-1].T)
+
+
+def write_maps(path, windows, meta):
+    """A drive's window maps: windows {name: {column: array}} (per bead,
+    sorted by id; the ids as int32, every other column as float32), meta a
+    JSON-able dict (steps, time step, ...), in one compressed .npz."""
+    arrays = {"meta": np.frombuffer(json.dumps(meta).encode(), np.uint8)}
+    for w, cols in windows.items():
+        for k, v in cols.items():
+            arrays["%s/%s" % (w, k)] = (np.asarray(v, np.int32) if k == "id"
+                                        else _planes(np.asarray(v)))
+    np.savez_compressed(path, **arrays)
+
+
+def read_maps(path):
+    """write_maps' file back: (meta, {window: {column: float64 array}}); a
+    BadInput naming the file if it is not one."""
+    try:
+        z = np.load(path)
+        meta = json.loads(z["meta"].tobytes().decode())
+    except (OSError, KeyError, ValueError, zipfile.BadZipFile) as e:
+        raise BadInput("%s: not a granwave map file (%s)" % (path, e))
+    windows = {}
+    for key in z.files:
+        if key == "meta":
+            continue
+        w, k = key.split("/", 1)
+        v = z[key]
+        windows.setdefault(w, {})[k] = (v.astype(float) if k == "id" else np.ascontiguousarray(
+            v[::-1].T).view("<f4").ravel().astype(float))
+    return meta, windows
 
 
 def read_local(path):

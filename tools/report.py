@@ -10,7 +10,8 @@ import numpy as np
 import analysis as an
 import drive as dr
 import figures as fg
-from granwave_io import read_dump, read_front, read_local, read_speed, read_timestep
+from granwave_io import (BadInput, read_course, read_dump, read_front, read_local, read_maps, read_speed,
+                         read_timestep, write_maps)
 from pipeline import POLY_P, scenes
 
 D = 1e-3      # bead diameter (m), inputs/in.params
@@ -120,51 +121,121 @@ def pulses(out, sc, res):
 WINDOWS = (("last", ".dump"), ("prev", ".prev.dump"), ("early", ".early.dump"))
 
 
-def drive_windows(out, name, nx):
-    """The lock-in grids of one drive's windows (inputs/in.drive), with the
-    time at each window's end."""
+def maps_file(size, key):
+    """The committed window maps of a size's drive (doc/figures/SIZE/maps)."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    return os.path.join(root, "doc", "figures", size, "maps", "drive_%s.npz" % key)
+
+
+def drive_data(out, sc, key):
+    """One drive's data for Sec. IV: its windows ({window: columns, as
+    drive.window_columns}), the expansion's time course, the loaded
+    horizontal bonds of its packing and meta (steps and times of the
+    windows' ends, the last window's whole cycles, the time step), from
+    the run's outputs in out."""
+    name = sc["drive_" + key]
     dt = timestep(out, name)
+    windows, meta = {}, dict(dt=dt)
+    for w, suffix in WINDOWS:
+        path = os.path.join(out, name + suffix)
+        step, d = read_dump(path)
+        windows[w] = dr.window_columns(d, path)
+        meta[w + "_step"], meta[w + "_time"] = step, step * dt
+    log = open(os.path.join(out, "logs", name + ".log")).read()
+    meta["window_cycles"] = int(float(re.findall(r"^drive: (\S+) whole cycles", log, re.M)[-1]))
+    course = read_course(os.path.join(out, name + ".ycourse"))
+    bonds = dr.loaded_horizontal(read_local(os.path.join(out, sc[key] + ".network")))
+    return windows, course, bonds, meta
+
+
+def save_maps(path, windows, course, bonds, meta):
+    """drive_data's output as one map file (granwave_io.write_maps)."""
+    write_maps(path, dict(windows, course=dict(zip(("step", "t", "near", "far", "all"), course)),
+                          bonds=dict(id1=bonds[:, 0], id2=bonds[:, 1])), meta)
+
+
+def load_maps(path):
+    """save_maps' file back as drive_data's tuple."""
+    meta, w = read_maps(path)
+    for k in ("course", "bonds") + tuple(x for x, _ in WINDOWS):
+        if k not in w:
+            raise BadInput("%s: no %s in the map file" % (path, k))
+    c = w.pop("course")
+    b = w.pop("bonds")
+    windows = {k: dr.window_columns(v, "%s (%s window)" % (path, k)) for k, v in w.items()}
+    return (windows, tuple(c[k] for k in ("step", "t", "near", "far", "all")),
+            np.stack([b["id1"], b["id2"]], 1).astype(int), meta)
+
+
+def drive_grids(windows, meta, nx, where):
+    """The windows on the lattice grid, each with its end time; where(w):
+    the window's file, for errors."""
     grids = {}
-    for key, suffix in WINDOWS:
-        step, d = read_dump(os.path.join(out, name + suffix))
-        grids[key] = dr.lockin_maps(d, nx)
-        grids[key]["time"] = step * dt
+    for w, _ in WINDOWS:
+        grids[w] = dr.lockin_maps(windows[w], nx, where(w))
+        grids[w]["time"] = meta[w + "_time"]
     return grids
 
 
-def drive_numbers(w, D, freq):
-    """Every Sec. IV measure (tools/drive.py) of one drive's windows w."""
+def drive_numbers(w, course, bonds, D, freq):
+    """Every Sec. IV measure (tools/drive.py) of one drive's windows w, its
+    expansion's time course and its packing's loaded horizontal bonds."""
     last, prev, early = w["last"], w["prev"], w["early"]
-    px, py, pe = dr.peaks(last["ax_amp"]), dr.peaks(last["ay_amp"]), dr.peaks(early["ax_amp"])
+    x, y = last["x"], last["y"]
+    px, py = dr.peaks(last["ax_amp"], x, y, D), dr.peaks(last["ay_amp"], x, y, D)
+    pe = dr.peaks(early["ax_amp"], early["x"], early["y"], D)
     wall = last["ax_amp"][1:, 0]          # left column above the bottom corner
+    jumps_early = dr.phase_jumps(early, D)
+    decl_x, decl_y = dr.decline(last["ax_amp"]), dr.decline(last["ay_amp"])
     return dict(
         time=last["time"], time_prev=prev["time"], time_early=early["time"],
         wall_amplitude_error=float(np.max(np.abs(wall / ACCEL - 1))),
         wall_phase_error=float(np.max(np.abs(np.abs(last["ax_phase"][1:, 0]) - np.pi))),
-        decline_x=dr.decline(px.pop("profile")), decline_y=dr.decline(py.pop("profile")),
-        peaks_x=px, peaks_y=py, peaks_x_early=dict(pe, profile=None),
+        decline_x=decl_x, decline_y=decl_y, peaks_x=px, peaks_y=py, peaks_x_early=pe,
         peak_persistence=dr.peak_persistence(px["peaks"], pe["peaks"]),
         standing_x=dr.map_similarity(prev, last, "ax"),
         standing_y=dr.map_similarity(prev, last, "ay"),
-        jumps=dr.phase_jumps(last, D), jumps_early=dr.phase_jumps(early, D),
-        expansion=dr.expansion(last, D), faults=dr.faults(last, D),
+        early_last_x=dr.map_similarity(early, last, "ax"),
+        jumps=dr.phase_jumps(last, D), jumps_y=dr.phase_jumps(last, D, "ay"),
+        jumps_early=jumps_early, noisy=dr.noisy_region(jumps_early["line"], last, D),
+        expansion=dr.expansion(last, D), expansion_snapshot=dr.expansion(last, D, "dy"),
+        course=dr.expansion_course(*course), faults=dr.faults(last, D),
         velocity_phase=dr.velocity_phase(last, freq),
+        velocity_structure=dr.explained(last["vx"]),
         verticality=dr.verticality(last["ax_phase"]),
-        roughness=dr.phase_roughness(last["ax_phase"]),
-        max_displacement=float(last["c_disp[4]"].max()))
+        borders=dr.borders(last["ax_phase"], x, y, D),
+        phase_speed=dr.phase_speed(last, freq, D),
+        chains_surface=dr.surface_chains(last, bonds),
+        chains_all=dr.surface_chains(last, bonds, -1),
+        max_displacement=float(last["d"].max()))
 
 
-def drives(out, sc, res):
-    figs, declines, grids = [], [], {}
+def drives(out, size, sc, res):
+    figs, declines, grids, courses = [], [], {}, {}
     for key, fig_a, fig_p, title in (
             ("mono", "fig6_amplitude_mono.png", "fig7_phase_mono.png", "monodisperse"),
             ("poly", "fig10_amplitude_poly.png", "fig11_phase_poly.png", "polydisperse")):
         name = sc["drive_" + key]
-        w = drive_windows(out, name, sc["DNX"])
-        grids[key] = w["last"]
-        log = open(os.path.join(out, "logs", name + ".log")).read()
-        cycles = int(float(re.findall(r"^drive: (\S+) whole cycles", log, re.M)[-1]))
-        res["drive_" + key] = dict(drive_numbers(w, D, FREQ), window_cycles=cycles)
+        suffix = dict(WINDOWS)
+        if os.path.exists(os.path.join(out, name + ".dump")):
+            data = drive_data(out, sc, key)
+
+            def where(w):
+                return os.path.join(out, name + suffix[w])
+        else:
+            path = maps_file(size, key)
+            if not os.path.exists(path):
+                raise FileNotFoundError(2, "no drive output", os.path.join(out, name + ".dump"))
+            data = load_maps(path)
+
+            def where(w):
+                return "%s (%s window)" % (path, w)
+        windows, course, bonds, meta = data
+        w = drive_grids(windows, meta, sc["DNX"], where)
+        grids[key], courses[title] = w["last"], course
+        cycles = meta["window_cycles"]
+        res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, FREQ),
+                                   window_cycles=cycles)
         label = "%s, %d x %d, cycles %d-%d of %d at 100 Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * FREQ) - cycles,
             round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ))
@@ -175,27 +246,20 @@ def drives(out, sc, res):
         declines.append((title, w["last"]["ax_amp"]))
     res["drive_mono_vs_poly"] = dr.phase_similarity(grids["mono"]["ax_phase"],
                                                     grids["poly"]["ax_phase"])
+    figs.append(fg.expansion(out, [("monodisperse", grids["mono"]),
+                                   ("polydisperse", grids["poly"])], courses, D))
     figs.append(fg.decline(out, declines, D))
     return figs
 
 
 def _f(x, digits=3):
-    return "%.*g" % (digits, x)
+    """A number for the report; "-" for a measure that has none (nan)."""
+    return "-" if x != x else "%.*g" % (digits, x)
 
 
-AGREES, DISAGREES, UNDECIDED = "agrees", "disagrees", "not decidable"
-
-
-def _verdict(ok, yes, no):
-    """The verdict of a rule, with why: yes when it holds, no when not."""
-    return "**%s**: %s" % (AGREES, yes) if ok else "**%s**: %s" % (DISAGREES, no)
-
-
-def _line(ln, height):
-    """A sharp line as the paper describes them: at least a quarter of the box
-    height long, straight (spread across/along < 0.2), 60 +- 10 degrees."""
-    return (ln is not None and ln["length"] >= 0.25 * height and ln["spread"] < 0.2
-            and 50 <= abs(ln["angle"]) <= 70)
+def _verdict(rule):
+    """A rule's (verdict, why) as the report's cell."""
+    return "**%s**: %s" % rule
 
 
 def _line_text(ln, D):
@@ -206,143 +270,188 @@ def _line_text(ln, D):
                                     _f(ln["x"] / D), _f(ln["y"] / D)))
 
 
+def _jumps_text(j, D):
+    return "%d pairs (neighbours or %d steps apart) differ by more than pi/2; %s%s" % (
+        j["n_jumps"], dr.SHARP, _line_text(j["line"], D),
+        ", phase step across it %s rad" % _f(j["step"], 2) if j["line"] else "")
+
+
+def _peaks_text(p):
+    return "%d peaks (%d isolated beads above %g x trend), largest %s; share of sum a^2 %s" % (
+        p["n_peaks"], p["isolated"], dr.PEAK, ", ".join(
+            "(%d, %d) %s x, %d beads" % (q["row"], q["column"], _f(q["residual"], 2), q["size"])
+            for q in p["peaks"][:3]) or "none", _f(p["share"], 2))
+
+
 def drive_rows(res, sc):
-    """The claims of Sec. IV, each with its measure (doc/paper.md) and a verdict."""
+    """The claims of Sec. IV, each with its measure and its rule's verdict
+    (tools/drive.py; doc/paper.md)."""
     dm, dp, mp = res["drive_mono"], res["drive_poly"], res["drive_mono_vs_poly"]
-    width, height = (sc["DNX"] - 1) * D, (sc["DNY"] - 1) * np.sqrt(3) / 2 * D
+    width, height = (sc["DNX"] - 1) * D, (sc["DNY"] - 1) * dr.ROW * D
     rows = ["## Sec. IV: continuous drive (100 Hz, 0.5 g)", "",
             "Maps of the lock-in window of the last %d cycles (t = %s - %s s); \"prev\" "
-            "is the window before it, \"early\" the one ending at t = %s s. Measures and "
-            "verdict rules: doc/paper.md." % (dm["window_cycles"], _f(dm["time_prev"], 4),
-                                               _f(dm["time"], 4), _f(dm["time_early"], 4)),
+            "is the window before it, \"early\" the one ending at t = %s s; displacements "
+            "are window means (in.drive's displacement lock-in) unless called a snapshot. "
+            "Measures and verdict rules: doc/paper.md." % (
+                dm["window_cycles"], _f(dm["time_prev"], 4), _f(dm["time"], 4),
+                _f(dm["time_early"], 4)),
             "", "| paper's claim | measured | verdict |", "|---|---|---|"]
 
-    def row(claim, measured, verdict):
-        rows.append("| %s | %s | %s |" % (claim, measured, verdict))
+    def row(claim, measured, rule):
+        rows.append("| %s | %s | %s |" % (claim, measured, _verdict(rule)))
 
-    dx = (dm["decline_x"], dp["decline_x"])
     def dec(d):
-        return "%s D, %s (quarters %s)" % (_f(d["decay_length"]), _f(d["far_near"], 2),
-                                           _f(d["far_near_quarter"], 2))
+        return "%s D, %s" % (_f(d["decay_length"]), _f(d["far_near"], 2))
     row("the amplitudes decline with the distance from the driven wall (Fig. 9)",
-        "column-mean amplitude: exponential decay length, far/near of the last and first "
-        "interior column (of the last and first quarter of the columns): x %s mono, %s poly; "
-        "y %s mono, %s poly" % (dec(dx[0]), dec(dx[1]), dec(dm["decline_y"]),
-                                dec(dp["decline_y"])),
-        _verdict(all(d["far_near"] < 0.5 for d in dx), "far/near of x below 0.5 in both",
-                 "far/near of x not below 0.5"))
+        "column-mean amplitude, %d columns next to each wall left out: exponential decay "
+        "length, far/near quarter: x %s mono, %s poly; y %s mono, %s poly" % (
+            dm["decline_x"]["wall_layer"], dec(dm["decline_x"]), dec(dp["decline_x"]),
+            dec(dm["decline_y"]), dec(dp["decline_y"])),
+        dr.rule_decline(dm["decline_x"], dp["decline_x"]))
     for key, d in (("mono", dm), ("poly", dp)):
-        px, py = d["peaks_x"], d["peaks_y"]
-        strong = px["ipr_residual"] > 2 and px["n_peaks"] > 0
         row("strong localisation of the amplitude peaks (%s)" % key,
-            "amplitude / smooth trend (row x column means): IPR x %s, y %s (random speckle: 2; "
-            "trend alone: 1); peaks above %g x trend: x %d, y %d%s; IPR of the raw x amplitude "
-            "%s, of its trend %s"
-            % (_f(px["ipr_residual"]), _f(py["ipr_residual"]), dr.PEAK, px["n_peaks"],
-               py["n_peaks"], "; largest x peaks at (row, column) " + ", ".join(
-                   "(%d, %d) %s x" % (p["row"], p["column"], _f(p["residual"], 2))
-                   for p in px["peaks"][:5]) if px["peaks"] else "", _f(px["ipr"]),
-               _f(px["ipr_smooth"])),
-            _verdict(strong, "residual IPR > 2 and %d peaks" % px["n_peaks"],
-                     "residual IPR %s 2, %d peaks" % (
-                         ">" if px["ipr_residual"] > 2 else "<=", px["n_peaks"])))
+            "x: %s; y: %s; IPR of the raw x amplitude %s" % (
+                _peaks_text(d["peaks_x"]), _peaks_text(d["peaks_y"]), _f(d["peaks_x"]["ipr"])),
+            dr.rule_localised(d["peaks_x"]))
+    row("the resulting patterns are far from regular (mono, Figs. 6, 7)",
+        "robust rms of ln(x amplitude / local trend): %s (y %s); white speckle 0.57" % (
+            _f(dm["peaks_x"]["irregularity"]), _f(dm["peaks_y"]["irregularity"])),
+        dr.rule_irregular(dm["peaks_x"]))
     for key, d in (("mono", dm), ("poly", dp)):
         pe, px = d["peaks_x_early"], d["peaks_x"]
-        persist = d["peak_persistence"]
+        el = d["early_last_x"]
         row("the distribution and size of the peaks still change with time (%s)" % key,
-            "x peaks: %d at t = %s s, %d at t = %s s; residual IPR %s -> %s; %s"
-            % (pe["n_peaks"], _f(d["time_early"], 4), px["n_peaks"], _f(d["time"], 4),
-               _f(pe["ipr_residual"]), _f(px["ipr_residual"]),
-               "%.0f %% of the late peaks within 2 beads of an early one" % (100 * persist)
-               if px["n_peaks"] else "no late peaks"),
-            "**%s**: no peaks in the last window" % UNDECIDED if not px["n_peaks"] else
-            _verdict(persist < 0.5, "fewer than half of the peaks stayed",
-                     "at least half of the peaks stayed"))
+            "x peaks: %d at t = %s s, %d at t = %s s; %s; early against last window: "
+            "correlation of log amplitude %s, phase cos %s" % (
+                pe["n_peaks"], _f(d["time_early"], 4), px["n_peaks"], _f(d["time"], 4),
+                "%.0f %% of the late peaks within 2 beads of an early one"
+                % (100 * d["peak_persistence"]) if px["n_peaks"] else "no late peaks",
+                _f(el["amplitude_corr"], 4), _f(el["phase_cos"], 4)),
+            dr.rule_peaks_change(px, d["peak_persistence"]))
     for key, d in (("mono", dm), ("poly", dp)):
         sx, sy = d["standing_x"], d["standing_y"]
-        ok = sx["amplitude_corr"] > 0.9 and sx["phase_cos"] > 0.9
         row("a standing wave: the structure hardly changes after some time (%s)" % key,
             "last against previous window: correlation of log amplitude x %s, y %s; mean cos "
-            "of the phase difference x %s, y %s"
-            % (_f(sx["amplitude_corr"]), _f(sy["amplitude_corr"]), _f(sx["phase_cos"]),
-               _f(sy["phase_cos"])),
-            _verdict(ok, "x correlation and phase cos both above 0.9",
-                     "x correlation or phase cos not above 0.9"))
-    j = dm["jumps"]
-    ln = j["line"]
-    ok = _line(ln, height) and ln["x"] > 0.5 * width
+            "of the phase difference x %s, y %s" % (
+                _f(sx["amplitude_corr"]), _f(sy["amplitude_corr"]), _f(sx["phase_cos"]),
+                _f(sy["phase_cos"])),
+            dr.rule_standing(sx))
     row("mono: a very sharp phase shift on the right side, extending downwards at 60 degrees "
-        "(Fig. 7)",
-        "x-phase jumps above pi/2 between neighbours: %d (%s of the pairs); %s"
-        % (j["n_jumps"], _f(j["fraction"], 2), _line_text(ln, D)),
-        _verdict(ok, "a straight 60-degree line in the right half",
-                 "no straight line of >= 1/4 of the height at 60 +- 10 degrees in the right half"))
-    je = dm["jumps_early"]
-    row("the sharp phase shifts in most cases disappeared after a while (mono)",
-        "x-phase jumps at t = %s s: %d, %s; at t = %s s: %d, %s"
-        % (_f(dm["time_early"], 4), je["n_jumps"], _line_text(je["line"], D), _f(dm["time"], 4),
-           j["n_jumps"], _line_text(ln, D)),
-        "**%s**: the paper says so of other parameters; one parameter set here" % UNDECIDED)
-    ex = dm["expansion"]
-    ok = ex["near"] > 0 > ex["far"]
+        "(Fig. 7, x phase)", "x phase: " + _jumps_text(dm["jumps"], D),
+        dr.rule_phase_line(dm["jumps"], width, height))
+    row("mono: the same in the y phase (Fig. 7, right)", "y phase: " + _jumps_text(dm["jumps_y"], D),
+        dr.rule_phase_line(dm["jumps_y"], width, height))
+    row("mono: the sharp phase shift lies on the fault line (its cause)",
+        "phase-shift line: %s; fault line: %s%s" % (
+            _line_text(dm["jumps"]["line"], D), _line_text(dm["faults"]["line"], D),
+            "; mean distance %s D, angle %s deg" % tuple(
+                _f(v) for v in (lambda a: (a[0] / D, a[1]))(
+                    dr.line_distance(dm["jumps"]["line"], dm["faults"]["line"])))
+            if dm["jumps"]["line"] and dm["faults"]["line"] else ""),
+        dr.rule_shift_on_fault(dm["jumps"], dm["faults"], height, D))
+    row("sharp phase shifts in most cases disappeared after a while, replaced by a noisy "
+        "region (mono; the paper: other parameters)",
+        "early window (t = %s s): %s; last window: %s; phase roughness where the early line "
+        "was / average %s" % (_f(dm["time_early"], 4), _jumps_text(dm["jumps_early"], D),
+                              _jumps_text(dm["jumps"], D), _f(dm["noisy"])),
+        dr.rule_replaced_by_noise(dm["jumps_early"], dm["jumps"], dm["noisy"], height))
+    c = dm["course"]
+    row("mono: when the drive starts, the packing starts to expand in y (its time course)",
+        "mean y displacement once a cycle (fig8b): near quarter above %g D from t = %s on; "
+        "at the end near %s D, far %s D, all %s D" % (
+            dr.RISE, "%s s" % _f(c["onset"], 3) if c["onset"] == c["onset"] else "- (never)",
+            _f(c["near_end"], 2), _f(c["far_end"], 2),
+            _f(c["whole_end"], 2)),
+        dr.rule_starts_to_expand(c))
+    ex, es = dm["expansion"], dm["expansion_snapshot"]
     row("mono: the packing expands in y near the driven wall and shrinks opposite it (Fig. 8)",
-        "mean y displacement of the columns, quarter next to the wall %s D, opposite quarter "
-        "%s D; %s of the columns rose; first sinking column %d"
-        % (_f(ex["near"], 2), _f(ex["far"], 2), _f(ex["rising"], 2), ex["first_sinking"]),
-        _verdict(ok, "near > 0 > far", "not near > 0 > far"))
+        "window-mean y displacement of the columns: quarter next to the wall %s D, opposite "
+        "quarter %s D; %s of the columns rose by more than %g D; first sinking column %d "
+        "(snapshot at the end: %s D, %s D)" % (
+            _f(ex["near"], 2), _f(ex["far"], 2), _f(ex["rising"], 2), dr.RISE,
+            ex["first_sinking"], _f(es["near"], 2), _f(es["far"], 2)),
+        dr.rule_expansion(ex))
     fa = dm["faults"]
-    ok = _line(fa["line"], height)
     row("mono: a fault line of vertical offsets between neighbours, typically at 60 degrees",
-        "y-displacement offsets of horizontal neighbours: largest %s D at (row, column) %s; "
-        "median %s D; %d pairs above 10 x the median, %s"
-        % (_f(fa["largest"][0]["offset"], 2), ", ".join(
-            "(%d, %d)" % (f["row"], f["column"]) for f in fa["largest"][:5]),
-           _f(fa["median"], 2), fa["n_strong"], _line_text(fa["line"], D)),
-        _verdict(ok, "a straight 60-degree line of >= 1/4 of the height",
-                 "no straight line of >= 1/4 of the height at 60 +- 10 degrees"))
+        "window-mean y-displacement offsets of horizontal neighbours: largest %s D at (row, "
+        "column) %s; median %s D; %d pairs above 10 x the median and %g D, %s" % (
+            _f(fa["largest"][0]["offset"], 2), ", ".join(
+                "(%d, %d)" % (f["row"], f["column"]) for f in fa["largest"][:5]),
+            _f(fa["median"], 2), fa["n_strong"], dr.FAULT_FLOOR, _line_text(fa["line"], D)),
+        dr.rule_fault(fa, height))
     vm, vp = dm["velocity_phase"], dp["velocity_phase"]
-    ok = vm["corr"] > 0.5 and vp["corr"] > 0.5
     row("the velocity field is correlated with the x-phase field (mono and poly)",
         "correlation of vx at the end with -A_x cos(phi_x)/omega: %s (mono), %s (poly); with "
         "-cos(phi_x) alone: %s, %s" % (_f(vm["corr"]), _f(vp["corr"]), _f(vm["corr_cos"]),
                                        _f(vp["corr_cos"])),
-        _verdict(ok, "both above 0.5", "not both above 0.5"))
+        dr.rule_velocity_phase(vm, vp))
+    sm, sp = dm["velocity_structure"], dp["velocity_structure"]
+    row("the velocity field shows the same vertical structure (Fig. 8)",
+        "share of the variance of vx explained by column means / by row means: %s / %s "
+        "(mono), %s / %s (poly)" % (_f(sm["columns"]), _f(sm["rows"]), _f(sp["columns"]),
+                                    _f(sp["rows"])),
+        dr.rule_vertical_velocity(sm, sp))
+    bm, bp = dm["borders"], dp["borders"]
     vtm, vtp = dm["verticality"], dp["verticality"]
-    ok = vtm["vertical"] > vtm["horizontal"] and vtp["vertical"] > vtp["horizontal"]
-    uniform = min(vtm["horizontal"], vtp["horizontal"]) > 0.9
     row("the x phase shows only vertical structures (no mirage: no bands bending upwards)",
-        "phase coherence along columns / along rows: %s / %s (mono), %s / %s (poly)"
-        % (_f(vtm["vertical"]), _f(vtm["horizontal"]), _f(vtp["vertical"]),
-           _f(vtp["horizontal"])),
-        "**%s**: the phase is nearly uniform (coherence along rows > 0.9)" % UNDECIDED
-        if uniform else _verdict(ok, "columns more coherent than rows in both",
-                                 "columns not more coherent than rows in both"))
-    ok = mp["column_phase_cos"] > 0.5
+        "lines of equal x phase: %d (mono), %d (poly), median tilt abs(dx/dy) %s, %s; phase "
+        "coherence along columns / rows %s / %s (mono), %s / %s (poly)" % (
+            bm["n_lines"], bp["n_lines"], _f(bm["tilt"], 2), _f(bp["tilt"], 2),
+            _f(vtm["vertical"]), _f(vtm["horizontal"]), _f(vtp["vertical"]),
+            _f(vtp["horizontal"])),
+        dr.rule_vertical_phase(bm, bp))
+    for key, d in (("mono", dm), ("poly", dp)):
+        s = d["phase_speed"]
+        row("the depth dependence of the speed during the drive is not the power law "
+            "h^(1/6) (%s)" % key,
+            "x phase along the rows, near half: %s of the rows travel; b of speed ~ depth^b "
+            "%s; median speed %s m/s" % (
+                _f(s["travelling"], 2), _f(s["exponent"], 2),
+                _f(np.nanmedian(s["speed"])) if np.isfinite(s["speed"]).any() else "-"),
+            dr.rule_phase_speed(s))
+    row("still there is sound propagation on the surface",
+        "surface row's mean x amplitude (near half) over all rows': %s (mono), %s (poly)" % (
+            _f(dm["phase_speed"]["surface_amplitude"]), _f(dp["phase_speed"]["surface_amplitude"])),
+        dr.rule_surface(dm["phase_speed"], dp["phase_speed"]))
+    row("poly: more irregular than mono",
+        "robust rms of ln(x amplitude / trend): %s (poly), %s (mono)" % (
+            _f(dp["peaks_x"]["irregularity"]), _f(dm["peaks_x"]["irregularity"])),
+        dr.rule_more_irregular(dm["peaks_x"], dp["peaks_x"]))
     row("poly: the x phase keeps the vertical structure of the mono case",
         "mono against poly x phase: mean cos of the difference per bead %s, of the column "
         "means %s" % (_f(mp["phase_cos"]), _f(mp["column_phase_cos"])),
-        _verdict(ok, "column means agree (cos > 0.5)", "column means differ (cos <= 0.5)"))
-    ok = dp["roughness"] > dm["roughness"]
+        dr.rule_similar_phase(mp))
+    fuzzier = dr.rule_fuzzier(bm, bp)
     row("poly: fuzzier borders of the areas of the same phase",
-        "mean abs(x-phase difference) of neighbours: %s rad (poly), %s rad (mono)"
-        % (_f(dp["roughness"]), _f(dm["roughness"])),
-        _verdict(ok, "poly rougher", "poly not rougher"))
+        "raggedness of the lines of equal x phase (rms about a smooth curve): %s D (poly, %d "
+        "lines), %s D (mono, %d)" % (_f(bp["raggedness"]), bp["n_lines"], _f(bm["raggedness"]),
+                                     bm["n_lines"]), fuzzier)
+
+    def chains(s):
+        return "%d loaded horizontal bonds in %d rows: x-phase difference across them %s rad, " \
+            "across other horizontal pairs %s rad (ln amplitude ratio %s, %s)" % (
+                s["n_loaded"], s["rows"], _f(s["phase_loaded"], 2), _f(s["phase_other"], 2),
+                _f(s["amp_loaded"], 2), _f(s["amp_other"], 2))
+    row("poly: the fuzziness is due to chains of horizontal bonds, along which sound travels "
+        "faster", "all rows: " + chains(dp["chains_all"]),
+        dr.rule_chains_cause_fuzziness(fuzzier, dp["chains_all"]))
+    row("poly: at the surface, small chains of horizontal bonds oscillate coherently in x",
+        "top rows: " + chains(dp["chains_surface"]), dr.rule_surface_chains(dp["chains_surface"]))
     exp_, fp = dp["expansion"], dp["faults"]
-    ok = exp_["rising"] >= 0.95 and not _line(fp["line"], height)
     row("poly: no apparent faults, because the whole system expands",
-        "%s of the columns rose (mean y displacement %s D near the wall, %s D opposite); "
-        "largest neighbour offset %s D (mono %s D); %s"
-        % (_f(exp_["rising"], 2), _f(exp_["near"], 2), _f(exp_["far"], 2),
-           _f(fp["largest"][0]["offset"], 2), _f(fa["largest"][0]["offset"], 2),
-           _line_text(fp["line"], D)),
-        _verdict(ok, ">= 95 % of the columns rose and no fault line",
-                 "fewer than 95 % of the columns rose or a fault line"))
+        "%s of the columns rose by more than %g D (window-mean y displacement %s D near the "
+        "wall, %s D opposite); largest neighbour offset %s D (mono %s D); %s" % (
+            _f(exp_["rising"], 2), dr.RISE, _f(exp_["near"], 2), _f(exp_["far"], 2),
+            _f(fp["largest"][0]["offset"], 2), _f(fa["largest"][0]["offset"], 2),
+            _line_text(fp["line"], D)),
+        dr.rule_poly_expands(exp_, fp, height))
+    err = max(dm["wall_amplitude_error"], dp["wall_amplitude_error"])
     row("driven wall: 0.5 g at 100 Hz",
         "lock-in at the wall: max of abs(A/(0.5 g) - 1) = %s (mono), %s (poly); phase within "
         "%s rad of pi" % (_f(dm["wall_amplitude_error"], 2), _f(dp["wall_amplitude_error"], 2),
                           _f(max(dm["wall_phase_error"], dp["wall_phase_error"]), 2)),
-        _verdict(max(dm["wall_amplitude_error"], dp["wall_amplitude_error"]) < 1e-6,
-                 "the imposed drive, to round-off", "the wall is off the imposed drive"))
+        (dr.AGREES, "the imposed drive, to round-off") if err < 1e-6 else
+        (dr.DISAGREES, "the wall is off the imposed drive"))
     return rows + [""]
 
 
@@ -438,17 +547,27 @@ def markdown(size, sc, res, figs, timings):
     return "\n".join(lines) + "\n"
 
 
+def _plain(o):
+    """res without the lines' point sets (line_fit's "points"), which are
+    the maps' business, not the results'."""
+    if isinstance(o, dict):
+        return {k: _plain(v) for k, v in o.items() if k != "points"}
+    if isinstance(o, (list, tuple)):
+        return [_plain(v) for v in o]
+    return o
+
+
 def write_json(path, res):
     """res as JSON; numpy arrays as lists, numpy scalars as floats."""
     with open(path, "w") as f:
-        json.dump(res, f, indent=1, default=lambda o: o.tolist() if hasattr(o, "tolist")
+        json.dump(_plain(res), f, indent=1, default=lambda o: o.tolist() if hasattr(o, "tolist")
                   else float(o))
 
 
 def write(out, size):
     sc = scenes(size)
     res = {}
-    figs = pulses(out, sc, res) + drives(out, sc, res)
+    figs = pulses(out, sc, res) + drives(out, size, sc, res)
     timings = json.load(open(os.path.join(out, "made.json")))
     write_json(os.path.join(out, "results.json"), res)
     with open(os.path.join(out, "report.md"), "w") as f:

@@ -2,11 +2,15 @@
 """The paper pipeline at its `test` size (tools/paper test: 32 x 16 pulses,
 16 x 8 drives over 4 cycles) in a scratch directory, serial and with
 --np 2 (every number of results.json equal to round-off), and numbers of
-its results.json that the physics fixes.
+its results.json that the physics fixes; the drive's window maps as data
+(write, read back, redraw) and bad map input.
 usage: check_paper.py TOOLS_DIR   (GRANWAVE_LMP in the environment)"""
+import glob
 import json
 import math
 import os
+import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -14,9 +18,8 @@ import tempfile
 tools = os.path.abspath(sys.argv[1])
 FIGURES = ["fig1_network", "fig2_kinetic_energy", "fig3_depth_gravity", "fig4_amplitude",
            "fig5_speed_time", "fig6_amplitude_mono", "fig7_phase_mono",
-           "fig8_displacement_velocity", "fig9_decline", "fig10_amplitude_poly",
-           "fig11_phase_poly"]
-
+           "fig8_displacement_velocity", "fig8b_expansion", "fig9_decline",
+           "fig10_amplitude_poly", "fig11_phase_poly"]
 
 
 def numbers(tree, prefix=""):
@@ -97,6 +100,7 @@ def check_resume(out):
     name = "drive_mono_16x8_g9.81"
     suffixes = (".dump", ".prev.dump", ".early.dump")
     whole = {s: open(os.path.join(out, name + s), "rb").read() for s in suffixes}
+    course = granwave_io.read_course(os.path.join(out, name + ".ycourse"))
     task = next(t for t in pipeline.tasks("test") if t.name == name)
     runner = pipeline.Runner(os.path.dirname(tools), out, lmp=os.environ["GRANWAVE_LMP"])
     for s in suffixes:
@@ -110,11 +114,106 @@ def check_resume(out):
     assert "1 resumed" in log and "start %s (resumed)" % name in log, log
     for s in suffixes:
         assert open(os.path.join(out, name + s), "rb").read() == whole[s], name + s
-    print("resume: interrupted drive continued to the same bits (3 window dumps)")
+    resumed = granwave_io.read_course(os.path.join(out, name + ".ycourse"))
+    assert all((a == b).all() for a, b in zip(course, resumed)), "the resumed time course"
+    print("resume: interrupted drive continued to the same bits (3 window dumps, %d rows of "
+          "the expansion's time course)" % len(course[0]))
+
+
+def report_only(out):
+    """tools/paper test --report-only --out OUT: (return code, output)."""
+    proc = subprocess.run(["/usr/bin/python3", os.path.join(tools, "paper"), "test",
+                           "--report-only", "--out", out], capture_output=True, text=True)
+    return proc.returncode, proc.stdout + proc.stderr
+
+
+def check_maps(out, scratch):
+    """The drive's data as a map file (rp.save_maps) reads back to the
+    float32 of every column; the report redrawn from map files alone gives
+    the same verdicts; a map or window dump with a missing column, another
+    packing's size or a NaN stops with an ERROR naming file and column."""
+    sc = pipeline.scenes("test")
+    for key in ("mono", "poly"):
+        data = rp.drive_data(out, sc, key)
+        path = os.path.join(scratch, "drive_%s.npz" % key)
+        rp.save_maps(path, *data)
+        back = rp.load_maps(path)
+        for w, cols in data[0].items():
+            for k, v in cols.items():
+                assert (back[0][w][k] == v.astype(np.float32)).all(), (key, w, k)
+        assert all((a.astype(np.float32) == b).all() for a, b in zip(data[1], back[1]))
+        assert (back[2] == data[2]).all() and back[3] == data[3]
+    # the report from the map files alone: no window dumps in its directory
+    maps_only = os.path.join(scratch, "maps_only")
+    shutil.copytree(out, maps_only)
+    for f in glob.glob(os.path.join(maps_only, "drive_*")):
+        os.remove(f)
+    old = rp.maps_file
+    rp.maps_file = lambda size, key: os.path.join(scratch, "drive_%s.npz" % key)
+    try:
+        from_maps = rp.write(maps_only, "test")
+    finally:
+        rp.maps_file = old
+    assert "nan" not in open(os.path.join(out, "report.md")).read(), "nan in the report"
+    rows = [r for r in open(os.path.join(out, "report.md")).read().splitlines()
+            if r.startswith("|") and "**" in r]
+    again = [r for r in open(os.path.join(maps_only, "report.md")).read().splitlines()
+             if r.startswith("|") and "**" in r]
+    verdicts = [r.rsplit("|", 2)[-2].split(":")[0] for r in rows]
+    assert verdicts == [r.rsplit("|", 2)[-2].split(":")[0] for r in again], "verdicts differ"
+    assert from_maps["drive_mono"]["peaks_x"]["n_peaks"] == res["drive_mono"]["peaks_x"]["n_peaks"]
+    print("maps: %d columns x 3 windows read back to float32; the report from the maps alone "
+          "has the same %d verdicts" % (len(data[0]["last"]), len(verdicts)))
+
+    # bad input, each in a copy of the run's directory
+    dump = "drive_mono_16x8_g9.81.dump"
+    cases = [("missing column", lambda t: t.replace("f_displast[6]", "f_other[6]"),
+              r"drive_mono_16x8_g9.81.dump: no column uy_mean"),
+             ("NaN", lambda t: "\n".join(_nan_in(t.split("\n"), "f_locklast[2]")),
+              r"drive_mono_16x8_g9.81.dump: column ax_phase is not finite for 1 beads"),
+             ("another size", lambda t: "\n".join(t.split("\n")[:-2]) + "\n",
+              r"drive_mono_16x8_g9.81.dump.*not rows of 16")]
+    for what, edit, pattern in cases:
+        bad = os.path.join(scratch, "bad")
+        shutil.rmtree(bad, ignore_errors=True)
+        shutil.copytree(out, bad)
+        p = os.path.join(bad, dump)
+        text = edit(open(p).read())
+        open(p, "w").write(text)
+        before = open(os.path.join(bad, "report.md")).read()
+        rc, text = report_only(bad)
+        assert rc == 1 and re.search("^ERROR: .*" + pattern, text, re.M), (what, rc, text)
+        assert open(os.path.join(bad, "report.md")).read() == before, "a report was written"
+        print("bad window dump (%s): %s" % (what, text.strip().splitlines()[-1][:110]))
+    # a map file without a column, or not a map file at all
+    meta, w = granwave_io.read_maps(os.path.join(scratch, "drive_mono.npz"))
+    del w["last"]["uy_mean"]
+    granwave_io.write_maps(os.path.join(scratch, "cut.npz"), w, meta)
+    for f, pattern in (("cut.npz", r"cut.npz \(last window\): no column uy_mean"),
+                       ("bad", r"bad: not a granwave map file")):
+        try:
+            rp.load_maps(os.path.join(scratch, f))
+            raise AssertionError(f + " was read")
+        except ValueError as e:
+            assert re.search(pattern, str(e)), e
+            print("bad map file:", str(e)[:110])
+
+
+def _nan_in(lines, column):
+    """The first atom line of a dump with nan in the given column."""
+    head = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    col = lines[head].split()[2:].index(column)
+    values = lines[head + 1].split()
+    values[col] = "nan"
+    lines[head + 1] = " ".join(values)
+    return lines
 
 
 sys.path.insert(0, tools)
+import granwave_io  # noqa: E402
+import numpy as np  # noqa: E402
 import pipeline  # noqa: E402
+import report as rp  # noqa: E402
 
 with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as out2:
     res, _ = run_paper(out, 1)
@@ -125,6 +224,7 @@ with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as out2
     serial, parallel = dict(numbers(res)), dict(numbers(run_paper(out2, 2)[0]))
     check_records(out)
     check_resume(out)
+    check_maps(out, out2)
 
 assert serial.keys() == parallel.keys()
 # means of overlaps that are ~0 on average are the most sensitive: 6e-12 measured
