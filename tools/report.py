@@ -144,7 +144,15 @@ def drive_data(out, sc, key):
     log = open(os.path.join(out, "logs", name + ".log")).read()
     meta["window_cycles"] = int(float(re.findall(r"^drive: (\S+) whole cycles", log, re.M)[-1]))
     course = read_course(os.path.join(out, name + ".ycourse"))
-    bonds = dr.loaded_horizontal(read_local(os.path.join(out, sc[key] + ".network")))
+    # the contact network of the drive's packing: the pulse's, where the
+    # pulses run on the same packing (the full size); else none (the bond
+    # rows are then not decidable)
+    same = (sc["NX"], sc["NY"]) == (sc["DNX"], sc["DNY"])
+    bonds = dr.loaded_horizontal(read_local(os.path.join(out, sc[key] + ".network"))) \
+        if same else np.zeros((0, 2), int)
+    meta["network"] = bool(same)
+    made = json.load(open(os.path.join(out, "made.json"))).get(name, {})
+    meta["run"] = dict(wall=made.get("wall", float("nan")), np=made.get("np", 0))
     return windows, course, bonds, meta
 
 
@@ -210,14 +218,14 @@ def drive_numbers(w, course, bonds, D, freq):
         max_displacement=float(last["d"].max()))
 
 
-def drives(out, size, sc, res):
+def drives(out, size, sc, res, maps=False):
     figs, declines, grids, courses = [], [], {}, {}
     for key, fig_a, fig_p, title in (
             ("mono", "fig6_amplitude_mono.png", "fig7_phase_mono.png", "monodisperse"),
             ("poly", "fig10_amplitude_poly.png", "fig11_phase_poly.png", "polydisperse")):
         name = sc["drive_" + key]
         suffix = dict(WINDOWS)
-        if os.path.exists(os.path.join(out, name + ".dump")):
+        if not maps and os.path.exists(os.path.join(out, name + ".dump")):
             data = drive_data(out, sc, key)
 
             def where(w):
@@ -235,7 +243,8 @@ def drives(out, size, sc, res):
         grids[key], courses[title] = w["last"], course
         cycles = meta["window_cycles"]
         res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, FREQ),
-                                   window_cycles=cycles)
+                                   window_cycles=cycles, network=meta["network"],
+                                   run=dict(meta["run"], name=name))
         label = "%s, %d x %d, cycles %d-%d of %d at 100 Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * FREQ) - cycles,
             round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ))
@@ -428,6 +437,9 @@ def drive_rows(res, sc):
                                      bm["n_lines"]), fuzzier)
 
     def chains(s):
+        if not res["drive_poly"]["network"]:
+            return "no contact network of the drive's packing at this size (the pulses' " \
+                "packings are another size)"
         return "%d loaded horizontal bonds in %d rows: x-phase difference across them %s rad, " \
             "across other horizontal pairs %s rad (ln amplitude ratio %s, %s)" % (
                 s["n_loaded"], s["rows"], _f(s["phase_loaded"], 2), _f(s["phase_other"], 2),
@@ -564,11 +576,16 @@ def write_json(path, res):
                   else float(o))
 
 
-def write(out, size):
+def write(out, size, maps=False):
+    """DIR/report.md, its figures and results.json; Sec. IV from the
+    committed window maps if maps or if out has no drive outputs."""
     sc = scenes(size)
     res = {}
-    figs = pulses(out, sc, res) + drives(out, size, sc, res)
+    figs = pulses(out, sc, res) + drives(out, size, sc, res, maps)
     timings = json.load(open(os.path.join(out, "made.json")))
+    for key in ("drive_mono", "drive_poly"):      # drives read from their map files
+        run = res[key]["run"]
+        timings.setdefault(run["name"], dict(wall=run["wall"], np=run["np"]))
     write_json(os.path.join(out, "results.json"), res)
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(markdown(size, sc, res, figs, timings))

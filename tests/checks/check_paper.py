@@ -27,6 +27,8 @@ def numbers(tree, prefix=""):
     found nothing, e.g. no phase line)."""
     items = tree.items() if isinstance(tree, dict) else enumerate(tree)
     for key, value in items:
+        if key == "run":            # a drive's wall time and ranks: not a result
+            continue
         path = "%s%s" % (prefix, key if isinstance(tree, dict) else "[%d]" % key)
         if isinstance(value, (dict, list)):
             yield from numbers(value, path + ("." if isinstance(value, dict) else ""))
@@ -185,6 +187,12 @@ def check_maps(out, scratch):
         assert rc == 1 and re.search("^ERROR: .*" + pattern, text, re.M), (what, rc, text)
         assert open(os.path.join(bad, "report.md")).read() == before, "a report was written"
         print("bad window dump (%s): %s" % (what, text.strip().splitlines()[-1][:110]))
+    # --from-maps without map files of that size
+    proc = subprocess.run(["/usr/bin/python3", os.path.join(tools, "paper"), "test",
+                           "--from-maps", "--out", os.path.join(scratch, "none")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and "ERROR: --from-maps: no mono and poly window maps of size " \
+        "test" in proc.stderr, proc.stdout + proc.stderr
     # a map file without a column, or not a map file at all
     meta, w = granwave_io.read_maps(os.path.join(scratch, "drive_mono.npz"))
     del w["last"]["uy_mean"]
