@@ -15,6 +15,7 @@ Needs Debian's python3-lammps and granwave built against the same LAMMPS.
 import argparse
 import os
 import sys
+import tempfile
 
 import numpy as np
 from lammps import LMP_STYLE_ATOM, LMP_TYPE_ARRAY, lammps
@@ -37,10 +38,13 @@ def main():
     granwave.register(lmp, args.plugin)
     inputs = os.path.join(ROOT, "inputs")
     freq, g = 500.0, 9.81
+    # in.packing writes its restart file; into a scratch directory, never
+    # over a file of the user's
+    scratch = tempfile.TemporaryDirectory()
     lmp.commands_list([
         "variable inputs index " + inputs,
         "variable NX index 16", "variable NY index 8", "variable engine index granwave",
-        "variable out index packing.restart",
+        "variable out index " + os.path.join(scratch.name, "packing.restart"),
         "include ${inputs}/in.packing",
         "include ${inputs}/in.params",
         "include ${inputs}/in.engine",
@@ -50,7 +54,7 @@ def main():
         "fix lock all lockin %g accel f_integ" % freq,
         "run %d" % round(args.cycles / freq / 1e-6),
     ])
-    os.remove("packing.restart")
+    scratch.cleanup()
     lock = lmp.numpy.extract_fix("lock", LMP_STYLE_ATOM, LMP_TYPE_ARRAY)
     x = lmp.numpy.extract_atom("x")
     nlocal = lmp.extract_global("nlocal")

@@ -4,7 +4,8 @@ python3-lammps and python/granwave, registers granwave's styles in a
 lammps() instance, drives a 16 x 8 packing and reads fix lockin's per-atom
 array as numpy: the driven wall's x amplitude is the prescribed A w^2 =
 0.5 g to round-off, the beads next to the far wall move with a smaller,
-nonzero amplitude, and the array has one row per bead and 6 columns.
+nonzero amplitude, and the array has one row per bead and 6 columns; a
+./packing.restart of the user's is left alone and nothing is written there.
 
 usage: check_python.py EXAMPLE PYTHON_DIR PLUGIN.so"""
 import os
@@ -16,8 +17,14 @@ import tempfile
 example, python_dir, plugin = sys.argv[1:4]
 env = dict(os.environ, PYTHONPATH=python_dir, GRANWAVE_PLUGIN=plugin)
 with tempfile.TemporaryDirectory() as tmp:
+    # a file of the user's where the example runs: left as it was, and
+    # nothing written beside it
+    mine = os.path.join(tmp, "packing.restart")
+    open(mine, "w").write("the user's own file\n")
     out = subprocess.run([sys.executable, example], cwd=tmp, env=env, capture_output=True,
                          text=True)
+    assert open(mine).read() == "the user's own file\n", "the example overwrote ./packing.restart"
+    assert os.listdir(tmp) == ["packing.restart"], os.listdir(tmp)
 print(out.stdout, out.stderr)
 assert out.returncode == 0, "the example failed"
 shape = re.search(r"beads (\d+), lock-in columns (\d+)", out.stdout)
