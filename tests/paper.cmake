@@ -44,3 +44,7 @@ add_test(NAME linear_compare_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}
 # tools/modes.py (a drive's field projected on the modes) on planted modes.
 add_test(NAME modes_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_modes_tool.py
          ${PROJECT_SOURCE_DIR}/tools)
+# The commands of tools/ on missing, wrong or out-of-range input: an ERROR
+# line or a usage error naming it, never a traceback (no LAMMPS run).
+add_test(NAME tools_bad_input COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_tools_bad_input.py
+         ${PROJECT_SOURCE_DIR}/tools)

@@ -36,10 +36,12 @@ def main():
                     help="bead diameter when the dump has none (default 1e-3)")
     ap.add_argument("--every", type=int, default=50, metavar="N", help="print every N rows")
     a = ap.parse_args()
+    if a.every < 1 or (a.nx is not None and a.nx < 1) or a.D <= 0:
+        ap.error("--every and --nx must be at least 1 and --D positive")
     try:
         _, d = read_dump(a.dump)
-    except (OSError, ValueError) as e:
-        sys.exit("ERROR: %s: %s" % (a.dump, e))
+    except (OSError, ValueError, UnicodeDecodeError) as e:
+        sys.exit("ERROR: %s: not a text dump (%s)" % (a.dump, e))
     if not {"id", "x", "y"} <= set(d):
         sys.exit("ERROR: %s needs the columns id x y" % a.dump)
     nx = a.nx or int(round(np.sqrt(len(d["x"]))))

@@ -100,16 +100,19 @@ def summary(freq, pr, phi, columns, D, mass, u=None):
     return out
 
 
-def peak_modes(phi, mass, dcol, nx, radius=2):
+def peak_modes(phi, mass, dcol, nx, D, radius=2):
     """Per peak of the drive's x amplitude (drive.peaks on the lattice grid):
     (row, column, residual, mode index, the mode's weight fraction within
     radius beads of the peak)."""
-    idx = granwave_io.lattice(dcol["x"], dcol["y"], nx)
+    try:
+        idx = granwave_io.lattice(dcol["x"], dcol["y"], nx)
+    except ValueError as e:
+        raise granwave_io.BadInput("--peaks %d: the drive's %s" % (nx, e))
     lock = sorted(k for k in dcol if re.match(r"f_\w+\[1\]$", k))[0]
     w = mass * (phi[:, 0] ** 2 + phi[:, 1] ** 2)
     w = (w / w.sum(axis=1, keepdims=True))[:, idx]
     out = []
-    for p in drive.peaks(dcol[lock][idx])["peaks"]:
+    for p in drive.peaks(dcol[lock][idx], dcol["x"][idx], dcol["y"][idx], D)["peaks"]:
         r, c = p["row"], p["column"]
         near = w[:, max(r - radius, 0):r + radius + 1, max(c - radius, 0):c + radius + 1].sum((1, 2))
         j = int(np.argmax(near))
@@ -195,7 +198,7 @@ def main():
         "" if u is None else "; the drive's field: %.3f in these modes, %.3f in the largest"
         % (sum(m["share"] for m in modes), max(m["share"] for m in modes))))
     if a.peaks:
-        found = peak_modes(phi, mass, dcol, a.peaks)
+        found = peak_modes(phi, mass, dcol, a.peaks, a.D)
         print("%d peaks of the drive's x amplitude above %g x its trend" % (len(found), drive.PEAK))
         for r, c, res, j, frac in found:
             print("  peak at (row %d, column %d), %.1f x trend: mode %.2f Hz has the most weight "
@@ -210,4 +213,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(module_help.run(main))

@@ -3,7 +3,8 @@ commands that document themselves in their docstring): they have no command
 line of their own (tools/paper, tools/packings and the executable .py files
 are the command lines). `python3 tools/MODULE.py [--help]`
 prints the module's summary and which command uses it, and exits 0; any
-other argument is an error (exit 2)."""
+other argument is an error (exit 2). run() is the commands' one way to
+end on a file they cannot read."""
 import argparse
 import sys
 
@@ -14,6 +15,20 @@ def parser(doc):
     return argparse.ArgumentParser(description=doc.split("\n\n")[0],
                                    formatter_class=argparse.RawDescriptionHelpFormatter,
                                    epilog=doc.split("\n\n", 1)[1])
+
+
+def run(command):
+    """Run a command's main() and return its exit code; a file it cannot
+    read (missing, a directory, unreadable, or not the output it should be:
+    granwave_io.BadInput) ends it with one ERROR line naming the file, exit
+    1, instead of a traceback."""
+    import granwave_io
+    try:
+        return command()
+    except OSError as e:
+        sys.exit("ERROR: cannot read %s: %s" % (e.filename, e.strerror))
+    except granwave_io.BadInput as e:
+        sys.exit("ERROR: %s" % e)
 
 
 def main(doc, use):
