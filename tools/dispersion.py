@@ -332,8 +332,10 @@ def main():
     geom["k"], geom["f"] = contact(a.Y, a.D, geom["a"])
     geom["m"] = a.rho * np.pi / 6 * a.D ** 3
     if geom["k"] <= 0 or not np.isfinite(geom["k"]):
-        sys.exit("ERROR: bond length %.6g m is not below D = %g m: no contact stiffness"
-                 % (geom["a"], a.D))
+        sys.exit("ERROR: %s: its mean bond length %.6g m is not below D = %g m, so it is not "
+                 "the precompressed lattice of in.dispersion's default scene; for a packing "
+                 "(in.dispersion -var scene packing) give --bonds %s.bonds"
+                 % (a.dump, geom["a"], a.D, a.dump))
     print("%d x %d beads, bond length %.9g m (overlap %.4g m), k %.6g N/m, f %.4g N, "
           "%.4g s of motion" % (geom["nx"], geom["ny"], geom["a"], a.D - geom["a"], geom["k"],
                                 geom["f"], geom["duration"]))

@@ -31,6 +31,9 @@ def plugin_path(path=None):
 
 def register(lmp, plugin=None):
     """Enter every granwave style into the styles of lammps instance lmp."""
+    if not getattr(lmp, "lmp", None):
+        raise ValueError("granwave.register: this lammps instance is closed (or was never "
+                         "opened); register with an open one")
     path = plugin_path(plugin)
     if path not in _loaded:
         if not os.path.isfile(path):

@@ -36,4 +36,12 @@ amplitude, half_g = float(wall.group(1)), 0.5 * 9.81
 assert int(wall.group(3)) == 8 and int(far.group(2)) == 8
 assert abs(amplitude - half_g) < 1e-9 * half_g, "wall amplitude %r, not 0.5 g" % amplitude
 assert 0.0 < float(far.group(1)) < amplitude, far.group(1)
-print("PASS: styles registered from Python, lock-in read as numpy, wall at 0.5 g")
+# register() on a closed instance: a Python error, not a segfault
+closed = subprocess.run([sys.executable, "-c", "from lammps import lammps; import granwave\n"
+                         "lmp = lammps(cmdargs=['-log', 'none', '-screen', 'none'])\n"
+                         "lmp.close()\ngranwave.register(lmp)"], env=env, capture_output=True,
+                        text=True)
+assert closed.returncode == 1 and "this lammps instance is closed" in closed.stderr, \
+    (closed.returncode, closed.stderr)
+print("PASS: styles registered from Python, lock-in read as numpy, wall at 0.5 g; a closed "
+      "instance refused")
