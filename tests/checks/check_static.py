@@ -5,7 +5,9 @@ the settled state's to below its ftol (1e-13 N); left to itself for 2000
 steps (tests/decks/static_rest.lmp), the static state's most energetic
 bead carries 1e-6 of the settled state's largest kinetic energy or less,
 and no more than 1e-24 J (a 1e-6 D pulse brings ~1e-15 J per bead); the
-same bounds with in.static and the rest run on 2 ranks.
+same bounds with in.static and the rest run on 2 ranks; stopped by
+-var maxiter 10, it says 10 iterations (not the restart's step count) and
+warns.
 
 usage: check_static.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN)"""
 import os
@@ -37,6 +39,11 @@ for disperse in ("mono", "poly"):
             after, before = float(m[0]), float(m[1])
             assert after <= 1e-13 < before, (after, before)
             states[np_] = (after, before)
+        # stopped by maxiter: its iterations counted from the restart's step on
+        log = dc.run(os.path.join(inputs, "in.static"), tmp, 1, inputs=inputs, maxiter=10,
+                     out="short.restart", **{"in": "equilibrated.restart"})
+        assert re.search(r"^static: .* after 10 iterations$", log, re.M), log[-2000:]
+        assert "WARNING: in.static: the largest force" in log
         settled, static = largest_ke(tmp, "equilibrated.restart"), largest_ke(tmp, "static1.restart")
         static2 = largest_ke(tmp, "static2.restart", 2)
         print("%s: largest force %.3g -> %.3g N; after 2000 steps the most energetic bead: settled "
