@@ -3,7 +3,8 @@
 excerpts (examples/*/log.*: the thermo table and the final print lines),
 serial and on 2 ranks. Numbers are compared, not text (LAMMPS versions
 align thermo columns differently): to 1e-9 relative serial, 1e-7 on 2 ranks
-(the order of the sums over ghosts differs).
+(the order of the sums over ghosts differs). Their drives' parameters are
+-var settable: another frequency runs its own whole cycles.
 
 usage: check_examples.py LMP EXAMPLES_DIR [--write]   (--write: make the
 excerpts anew from serial runs, to commit after a deliberate change)"""
@@ -86,6 +87,22 @@ def main():
             print("%s %s %s np %d: %s" % ("FAIL" if why else "ok  ", folder, " ".join(variables),
                                           np_, why or "as expected"))
             bad += why is not None
+    # the drives' parameters on the command line: another frequency runs
+    # its cycles, 2 of start-up and the rest locked in
+    for folder, deck, variables, line in (
+            ("drive2d", "in.drive2d", ["-var", "freq", "3000"], "lock-in over 4 cycles"),
+            ("fcc3d", "in.fcc3d", ["-var", "drive", "sine", "-var", "freq", "3000", "-var",
+                                   "cycles", "5"], "t = 0.001667")):
+        with tempfile.TemporaryDirectory() as tmp:
+            proc = subprocess.run([lmp, "-in", os.path.join(examples, folder, deck), "-log",
+                                   "log.lammps", "-screen", "none"] + variables, cwd=tmp,
+                                  capture_output=True, text=True)
+            text = open(os.path.join(tmp, "log.lammps")).read()
+        why = None if proc.returncode == 0 and line in text else "exit %d, no %r" % (
+            proc.returncode, line)
+        print("%s %s %s: %s" % ("FAIL" if why else "ok  ", folder, " ".join(variables),
+                                why or line))
+        bad += why is not None
     return 1 if bad else 0
 
 
