@@ -58,6 +58,8 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "start") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Illegal fix wall/drive command: start needs a value");
       start = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      // a drive started before it was defined would jump to its value at -start
+      if (start < 0.0) error->all(FLERR, "Illegal fix wall/drive command: start must be >= 0");
       iarg += 2;
     } else {
       error->all(FLERR, "Illegal fix wall/drive command: unknown keyword {}", arg[iarg]);

@@ -13,5 +13,6 @@ granwave_error_cases(wall_drive_error wall_drive_bad.lmp
     "zero_freq|frequency must be > 0|fixargs=wall wall/drive x sine 1e-5 0"
     "bad_keyword|unknown keyword phase|fixargs=wall wall/drive x step 1e-5 phase 1"
     "start_no_value|start needs a value|fixargs=wall wall/drive x step 1e-5 start"
+    "start_negative|start must be >= 0|fixargs=wall wall/drive x sine 1e-5 100 start -0.001"
     "unknown_group|Could not find fix group ID|fixargs=nogroup wall/drive x step 1e-5"
     "periodic|non-periodic boundary|fixargs=wall wall/drive x step 1e-5|bx=p")
