@@ -38,6 +38,11 @@ granwave_error_cases(drive_error drive_bad.lmp
     "window_too_long|window = 99 cycles of a 2-cycle drive. use -var window 1 or less|window=99"
     "window_zero|window = 0 cycles of a 2-cycle drive|window=0"
     "resume|resume must be no .* or yes .*, not maybe|window=1|resume=maybe")
+# in.linear's own checks of its variables (before it reads its restart file)
+granwave_error_cases(linear_bad ../../inputs/in.linear
+    "window_zero|in.linear needs window >= 1 cycle.*window 0,|window=0"
+    "accel_zero|in.linear needs .*accel != 0.*accel 0,|accel=0"
+    "freq_negative|in.linear needs .*freq > 0.*freq -100,|freq=-100")
 # tools/linear_compare.py (drive against linear response) on planted maps.
 add_test(NAME linear_compare_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_linear_compare.py
          ${PROJECT_SOURCE_DIR}/tools)
