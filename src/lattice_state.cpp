@@ -62,6 +62,7 @@ granwave::LatticeState granwave::gather_lattice_state(LAMMPS *lmp, PairHertzLatt
 
   std::vector<double> atoms;
   atoms.reserve(static_cast<size_t>(ATOM_VALUES) * nlocal);
+  int nfree_mine = 0;
   for (int i = 0; i < nlocal; ++i) {
     atoms.push_back(static_cast<double>(tag[i]));
     atoms.push_back(atom->rmass[i]);
@@ -77,9 +78,18 @@ granwave::LatticeState granwave::gather_lattice_state(LAMMPS *lmp, PairHertzLatt
           if (other == drive) amplitude = drive->drive_amplitude();
         }
       atoms.push_back(static_cast<double>(static_cast<int>(kind)));
+      nfree_mine += kind == Dof::FREE;
     }
     atoms.push_back(amplitude);
   }
+  // with every component held there is nothing to solve for (the solvers
+  // would divide by an empty system)
+  int nfree = 0;
+  MPI_Allreduce(&nfree_mine, &nfree, 1, MPI_INT, MPI_SUM, lmp->world);
+  if (nfree == 0)
+    lmp->error->all(FLERR, "{}: no atom component is free (fix gear5 holds every x and y, or no "
+                           "fix gear5 integrates the atoms); integrate them with fix gear5 and "
+                           "constrain fewer components", who);
   std::vector<double> bonds;
   double **x = atom->x;
   pair->topology()->for_each_partner([&](int i, int j, tagint jtag) {

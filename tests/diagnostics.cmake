@@ -57,7 +57,8 @@ add_test(NAME front_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/c
 # drive (and not the strong one), serial = np 2; bad input.
 granwave_deck_check(linear_response check_linear_response.py)
 granwave_error_cases(linear_response linear_response.lmp
-    "step_drive|fix drive is a step. the response is to a sine drive|drive=step")
+    "step_drive|fix drive is a step. the response is to a sine drive|drive=step"
+    "nothing_free|Compute linear/response: no atom component is free|heldy=all|heldx=all")
 
 # compute linear/modes: a chain's analytic spectrum, serial and np 2; bad input.
 granwave_deck_check(linear_modes check_linear_modes.py)
