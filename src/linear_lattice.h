@@ -98,7 +98,11 @@ inline LatticeMatrices assemble(int n, const std::vector<LatticeBond> &bonds)
 // The complex amplitudes U (2n, component 2 i + d) of a harmonic drive at
 // angular frequency w: prescribed components take prescribed[k], held ones
 // 0, free ones solve the system above (sparse LU). mass[i] per atom.
-// Returns false (U untouched) if the free system is singular.
+// Returns false (U untouched) if the free system is singular, or so close
+// to it (a drive within about 1e-10 of a resonance of the undamped lattice)
+// that its amplification ||A|| ||U_f|| / ||rhs|| exceeds DRIVE_SINGULAR.
+constexpr double DRIVE_SINGULAR = 1e10;
+
 inline bool drive_response(const LatticeMatrices &m, const std::vector<double> &mass,
                            const std::vector<Dof> &dof, const std::vector<double> &prescribed,
                            double w, Eigen::VectorXcd &U)
@@ -134,6 +138,17 @@ inline bool drive_response(const LatticeMatrices &m, const std::vector<double> &
   if (lu.info() != Eigen::Success) return false;
   const Eigen::VectorXcd Uf = lu.solve(rhs);
   if (lu.info() != Eigen::Success) return false;
+  // at a resonance of the undamped lattice the LU still succeeds, on a
+  // pivot of round-off: ||A|| ||U_f|| / ||rhs|| (a lower bound of A's
+  // condition number) above SINGULAR leaves U_f undetermined beyond 1e-6
+  const double rhs_norm = rhs.cwiseAbs().maxCoeff();
+  if (rhs_norm > 0.0) {
+    Eigen::VectorXd row_sum = Eigen::VectorXd::Zero(nfree);
+    for (int col = 0; col < A.outerSize(); ++col)
+      for (Eigen::SparseMatrix<cplx>::InnerIterator it(A, col); it; ++it)
+        row_sum[it.row()] += std::abs(it.value());
+    if (row_sum.maxCoeff() * Uf.cwiseAbs().maxCoeff() > DRIVE_SINGULAR * rhs_norm) return false;
+  }
   U = Eigen::VectorXcd::Zero(ndof);
   for (int k = 0; k < ndof; ++k)
     U[k] = index[k] >= 0 ? Uf[index[k]] : (dof[k] == Dof::PRESCRIBED ? cplx(prescribed[k]) : 0.0);

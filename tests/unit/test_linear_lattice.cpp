@@ -108,6 +108,36 @@ TEST(LinearLattice, UndampedChainIsTheAnalyticDiscreteChain)
   }
 }
 
+TEST(LinearLattice, UndampedChainAtItsResonanceIsSingular)
+{
+  // the chain above at its lowest resonance, sin(L q) = 0, q = pi / L: no
+  // response (false), where 1e-6 off it the response is the analytic one
+  const int N = 12;
+  const double d0 = 3e-7, r = 2 * R - d0, A = 1e-8;
+  const BondLaw b = law(0.0, 0.0);
+  const double k = hertz_tangent_stiffness(b.g, d0);
+  std::vector<LatticeBond> bonds;
+  for (int i = 0; i + 1 < N; ++i) bonds.push_back({i + 1, i, {r, 0.0}, 2 * R, b});
+  const LatticeMatrices m = assemble(N, bonds);
+  std::vector<double> mass(N, MASS), prescribed(2 * N, 0.0);
+  std::vector<Dof> dof(2 * N, Dof::FREE);
+  for (int i = 0; i < N; ++i) dof[2 * i + 1] = Dof::HELD;
+  dof[0] = Dof::PRESCRIBED;
+  prescribed[0] = A;
+  dof[2 * (N - 1)] = Dof::HELD;
+  const double w_res = 2.0 * std::sqrt(k / MASS) * std::sin(M_PI / (2.0 * (N - 1)));
+  Eigen::VectorXcd U;
+  EXPECT_FALSE(drive_response(m, mass, dof, prescribed, w_res, U));
+  EXPECT_FALSE(drive_response(m, mass, dof, prescribed, w_res * (1 + 1e-13), U));
+  const double w = w_res * (1 + 1e-6);
+  ASSERT_TRUE(drive_response(m, mass, dof, prescribed, w, U));
+  const double q = std::acos(1.0 - w * w * MASS / (2.0 * k));
+  for (int i = 0; i < N; ++i) {
+    const double want = A * std::sin((N - 1 - i) * q) / std::sin((N - 1) * q);
+    EXPECT_NEAR(U[2 * i].real(), want, 1e-6 * std::abs(want) + 1e-9 * A) << "bead " << i;
+  }
+}
+
 TEST(LinearLattice, DampedBeadBetweenTwoWalls)
 {
   // one free bead between a driven and a held bead: (2k - w^2 m + 2 i w c) U
