@@ -81,21 +81,26 @@ void ComputeLinearModes::solve()
 
   // proc 0: the modes; per atom ID the 2 nmodes shape values
   std::vector<double> by_tag(2 * nmodes * static_cast<size_t>(atom->map_tag_max), 0.0);
-  int solved = 1, unstable = 0;
+  int solved = 1, unstable = 0, free_bodies = 0;
   if (comm->me == 0) {
     const double w = 2.0 * M_PI * target;
     // below every mode for FREQ 0 (w^2 = 0 may be one: a floating bead)
     const double w2 = target > 0.0 ? w * w : -1.0;
     granwave::LatticeModes modes;
     const double start = MPI_Wtime();
-    solved = granwave::lattice_modes(granwave::assemble(state.natoms(), state.bonds), state.mass,
-                                     state.dof, nmodes, w2, modes) ? 1 : 0;
+    const granwave::LatticeMatrices matrices = granwave::assemble(state.natoms(), state.bonds);
+    solved = granwave::lattice_modes(matrices, state.mass, state.dof, nmodes, w2, modes) ? 1 : 0;
+    // |w^2| within round-off of 0: a body free of bonds (a bead whose bonds
+    // all opened), not an instability
+    const double zero = granwave::ZERO_MODE * granwave::stiffness_scale(matrices, state.mass,
+                                                                        state.dof);
     if (solved) {
       for (int j = 0; j < nmodes; ++j) {
         // w^2 < 0, an unstable mode, as a negative frequency: never clipped to 0
-        const double w2j = modes.w2[j];
+        const double w2j = std::fabs(modes.w2[j]) <= zero ? 0.0 : modes.w2[j];
         array[j][0] = std::copysign(std::sqrt(std::fabs(w2j)), w2j) / (2.0 * M_PI);
         if (w2j < 0.0) ++unstable;
+        if (w2j == 0.0) ++free_bodies;
         array[j][1] = granwave::participation_ratio(modes.shape.col(j), state.dof);
         for (int k = 0; k < state.natoms(); ++k)
           for (int d = 0; d < 2; ++d)
@@ -108,6 +113,11 @@ void ComputeLinearModes::solve()
                        "Compute linear/modes: {} of the {} modes have w^2 < 0 (negative "
                        "frequencies): the frozen lattice is unstable along them",
                        unstable, nmodes);
+      if (free_bodies)
+        error->warning(FLERR,
+                       "Compute linear/modes: {} of the {} modes are zero modes (w^2 within "
+                       "round-off of 0, reported as 0 Hz): beads or groups free of bonds, "
+                       "not an instability", free_bodies, nmodes);
     }
   }
   MPI_Bcast(&solved, 1, MPI_INT, 0, world);

@@ -26,6 +26,7 @@
 #include <Spectra/MatOp/SparseSymShiftSolve.h>
 #include <Spectra/SymEigsShiftSolver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <tuple>
@@ -172,6 +173,20 @@ inline void acceleration_amplitude_phase(std::complex<double> U, double w, doubl
 // (2n x nmodes, component 2 i + d, zeros on held and prescribed ones) are
 // phi = M^{-1/2} psi, normalised to phi^T M phi = 1. False if the solver
 // did not converge or fewer than nmodes + 1 components are free.
+// The spectrum's scale: the largest K_kk / m over the free components (the
+// squared angular frequency of a component against its held neighbours).
+// |w^2| below ZERO_MODE times it is round-off of a zero mode (a free body).
+constexpr double ZERO_MODE = 1e-10;
+
+inline double stiffness_scale(const LatticeMatrices &m, const std::vector<double> &mass,
+                              const std::vector<Dof> &dof)
+{
+  double scale = 0.0;
+  for (int k = 0; k < static_cast<int>(dof.size()); ++k)
+    if (dof[k] == Dof::FREE) scale = std::max(scale, m.K.coeff(k, k) / mass[k / 2]);
+  return scale;
+}
+
 struct LatticeModes {
   Eigen::VectorXd w2;
   Eigen::MatrixXd shape;

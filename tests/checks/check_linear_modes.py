@@ -8,7 +8,10 @@ beads, 2 L / (3 (L - 1)); serial and on 2 ranks. With the beads free
 across the chain (-var yfree 1) the compressed chain is unstable: the
 lowest four are transverse with w^2 = -(4 f / (r m)) sin^2(j pi / (2 L)),
 f the contact force, r the bead spacing, j = 4 ... 1, reported as negative
-frequencies -sqrt(-w^2) / (2 pi) to 1e-9, with a WARNING.
+frequencies -sqrt(-w^2) / (2 pi) to 1e-9, with a WARNING. With a bead
+without bonds beside the chain (-var loner 1) the lowest mode is its zero
+mode, reported as 0 Hz with a WARNING that names it a zero mode, not an
+instability; the next three the chain's.
 
 usage: check_linear_modes.py   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import math
@@ -35,13 +38,15 @@ def f_transverse(j):
 
 
 mid = math.sqrt(0.5 * (f(20) ** 2 + f(21) ** 2))
-cases = [(0, 0, [f(j) for j in range(1, 5)]),
-         (mid, 0, [f(j) for j in range(19, 23)]),
-         (0, 1, [f_transverse(j) for j in (4, 3, 2, 1)])]
+cases = [(0, 0, 0, [f(j) for j in range(1, 5)]),
+         (mid, 0, 0, [f(j) for j in range(19, 23)]),
+         (0, 1, 0, [f_transverse(j) for j in (4, 3, 2, 1)]),
+         (0, 0, 1, [0.0] + [f(j) for j in range(1, 4)])]
 with tempfile.TemporaryDirectory() as tmp:
-    for freq, yfree, want in cases:
+    for freq, yfree, loner, want in cases:
         for np_ in (1, 2):
-            log = dc.run("linear_modes.lmp", tmp, np_, freq="%.17g" % freq, yfree=yfree)
+            log = dc.run("linear_modes.lmp", tmp, np_, freq="%.17g" % freq, yfree=yfree,
+                         loner=loner)
             row = re.search(r"^\s*Step\s+c_modes.*\n(?:(?:Compute linear/modes|WARNING).*\n)*"
                             r"\s*0\s+(.*)$", log, re.M)
             assert row, log[-2000:]
@@ -50,10 +55,16 @@ with tempfile.TemporaryDirectory() as tmp:
             print("near %.6g Hz, yfree %d, np %d: %s (analytic %s), participation %s"
                   % (freq, yfree, np_, ["%.10g" % v for v in got], ["%.10g" % v for v in want], pr))
             for a, b in zip(got, want):
-                assert abs(a - b) < 1e-9 * abs(b), (a, b)
-            for p in pr:
-                assert abs(p - 2 * L / (3 * (L - 1))) < 1e-9, p
+                assert abs(a - b) <= 1e-9 * abs(b), (a, b)
+            # the participation of a sine over the 38 free beads; with the
+            # loner 39 beads move: its zero mode has 1/39, a sine 38/39 of it
+            sine = 2 * L / (3 * (L - 1)) * (38 / 39 if loner else 1)
+            for p, q in zip(pr, (1 / 39 if loner else sine, sine)):
+                assert abs(p - q) < 1e-9, (p, q)
             unstable = re.search(r"WARNING: Compute linear/modes: (\d+) of the 4 modes have w\^2 < 0",
                                  log)
             assert (int(unstable.group(1)) if unstable else 0) == (4 if yfree else 0), log[-2000:]
+            zero = re.search(r"WARNING: Compute linear/modes: (\d+) of the 4 modes are zero modes",
+                             log)
+            assert (int(zero.group(1)) if zero else 0) == loner, log[-2000:]
 print("PASS")
