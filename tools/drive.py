@@ -596,14 +596,15 @@ def phase_jumps(g, D, comp="ax"):
     looked for."""
     phi, x, y = (interior(g[k]) for k in (comp + "_phase", "x", "y"))
     mids, n = [], 0
+    npairs = 0
     for steps in (1, SHARP):
         i, j = checked_pairs(x, y, D, steps)
         jump = np.abs(wrap(phi.ravel()[i] - phi.ravel()[j])) > JUMP
         n += int(jump.sum())
+        npairs += len(i)
         mids.append(0.5 * np.stack([x.ravel()[i] + x.ravel()[j],
                                     y.ravel()[i] + y.ravel()[j]], 1)[jump])
     mid = np.concatenate(mids)
-    npairs = sum(len(checked_pairs(x, y, D, s)[0]) for s in (1, SHARP))
     noisy = n > NOISY * npairs
     line = None if noisy else longest_line(mid, D)
     return dict(n_jumps=n, fraction=n / npairs, noisy=bool(noisy), line=line,
