@@ -32,6 +32,30 @@ void kernel_force(const double del[2], const double vij[2], const BondLaw &b, do
   f[1] = f3[1];
 }
 
+// N beads on a line, each bond compressed by d0; bead 0 driven in x with
+// amplitude A, bead N-1 held, y held
+struct DrivenChain {
+  static constexpr int N = 12;
+  static constexpr double A = 1e-8;
+  double k;
+  LatticeMatrices m;
+  std::vector<double> mass, prescribed;
+  std::vector<Dof> dof;
+  DrivenChain() : mass(N, MASS), prescribed(2 * N, 0.0), dof(2 * N, Dof::FREE)
+  {
+    const double d0 = 3e-7, r = 2 * R - d0;
+    const BondLaw b = law(0.0, 0.0);
+    k = hertz_tangent_stiffness(b.g, d0);
+    std::vector<LatticeBond> bonds;
+    for (int i = 0; i + 1 < N; ++i) bonds.push_back({i + 1, i, {r, 0.0}, 2 * R, b});
+    m = assemble(N, bonds);
+    for (int i = 0; i < N; ++i) dof[2 * i + 1] = Dof::HELD;
+    dof[0] = Dof::PRESCRIBED;
+    prescribed[0] = A;
+    dof[2 * (N - 1)] = Dof::HELD;
+  }
+};
+
 }    // namespace
 
 TEST(LinearLattice, BlocksAreTheDerivativesOfTheKernelForce)
@@ -80,19 +104,12 @@ TEST(LinearLattice, UndampedChainIsTheAnalyticDiscreteChain)
   // amplitude A, bead N-1 held, y held: u_n = A sin((L - n) q) / sin(L q),
   // L = N - 1, cos q = 1 - w^2 m / (2 k), across the band (0.05 to 0.93
   // of its edge 2 sqrt(k / m))
-  const int N = 12;
-  const double d0 = 3e-7, r = 2 * R - d0, A = 1e-8;
-  const BondLaw b = law(0.0, 0.0);
-  const double k = hertz_tangent_stiffness(b.g, d0);
-  std::vector<LatticeBond> bonds;
-  for (int i = 0; i + 1 < N; ++i) bonds.push_back({i + 1, i, {r, 0.0}, 2 * R, b});
-  const LatticeMatrices m = assemble(N, bonds);
-  std::vector<double> mass(N, MASS), prescribed(2 * N, 0.0);
-  std::vector<Dof> dof(2 * N, Dof::FREE);
-  for (int i = 0; i < N; ++i) dof[2 * i + 1] = Dof::HELD;
-  dof[0] = Dof::PRESCRIBED;
-  prescribed[0] = A;
-  dof[2 * (N - 1)] = Dof::HELD;
+  const DrivenChain c;
+  const int N = DrivenChain::N;
+  const double A = DrivenChain::A, k = c.k;
+  const LatticeMatrices &m = c.m;
+  const std::vector<double> &mass = c.mass, &prescribed = c.prescribed;
+  const std::vector<Dof> &dof = c.dof;
   const double w_edge = 2.0 * std::sqrt(k / MASS);
   for (const double frac : {0.05, 0.4, 0.93}) {
     const double w = frac * w_edge;
@@ -112,19 +129,12 @@ TEST(LinearLattice, UndampedChainAtItsResonanceIsSingular)
 {
   // the chain above at its lowest resonance, sin(L q) = 0, q = pi / L: no
   // response (false), where 1e-6 off it the response is the analytic one
-  const int N = 12;
-  const double d0 = 3e-7, r = 2 * R - d0, A = 1e-8;
-  const BondLaw b = law(0.0, 0.0);
-  const double k = hertz_tangent_stiffness(b.g, d0);
-  std::vector<LatticeBond> bonds;
-  for (int i = 0; i + 1 < N; ++i) bonds.push_back({i + 1, i, {r, 0.0}, 2 * R, b});
-  const LatticeMatrices m = assemble(N, bonds);
-  std::vector<double> mass(N, MASS), prescribed(2 * N, 0.0);
-  std::vector<Dof> dof(2 * N, Dof::FREE);
-  for (int i = 0; i < N; ++i) dof[2 * i + 1] = Dof::HELD;
-  dof[0] = Dof::PRESCRIBED;
-  prescribed[0] = A;
-  dof[2 * (N - 1)] = Dof::HELD;
+  const DrivenChain c;
+  const int N = DrivenChain::N;
+  const double A = DrivenChain::A, k = c.k;
+  const LatticeMatrices &m = c.m;
+  const std::vector<double> &mass = c.mass, &prescribed = c.prescribed;
+  const std::vector<Dof> &dof = c.dof;
   const double w_res = 2.0 * std::sqrt(k / MASS) * std::sin(M_PI / (2.0 * (N - 1)));
   Eigen::VectorXcd U;
   EXPECT_FALSE(drive_response(m, mass, dof, prescribed, w_res, U));
