@@ -11,6 +11,7 @@
 
 #include "compute_linear_modes.h"
 
+#include "lattice_modes.h"
 #include "lattice_state.h"
 #include "pair_hertz_lattice.h"
 
@@ -27,6 +28,14 @@
 
 using namespace LAMMPS_NS;
 
+namespace {
+// w^2 as a frequency in Hz, negative for w^2 < 0
+double hertz(double w2)
+{
+  return std::copysign(std::sqrt(std::fabs(w2)), w2) / (2.0 * M_PI);
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 ComputeLinearModes::ComputeLinearModes(LAMMPS *lmp, int narg, char **arg) :
@@ -34,12 +43,14 @@ ComputeLinearModes::ComputeLinearModes(LAMMPS *lmp, int narg, char **arg) :
     shapes(nullptr)
 {
   if (narg != 5)
-    error->all(FLERR, "Illegal compute linear/modes command: expected N FREQ (N modes "
-                      "nearest FREQ Hz; FREQ 0: the lowest)");
+    error->all(FLERR, "Illegal compute linear/modes command: expected N FREQ (the N modes "
+                      "nearest FREQ Hz; FREQ 0: those nearest 0 Hz, the lowest of a stable "
+                      "lattice)");
   nmodes = utils::inumeric(FLERR, arg[3], false, lmp);
   target = utils::numeric(FLERR, arg[4], false, lmp);
   if (nmodes < 1) error->all(FLERR, "Compute linear/modes: N {} must be > 0", arg[3]);
-  if (target < 0.0) error->all(FLERR, "Compute linear/modes: FREQ {} must be >= 0", arg[4]);
+  if (!(target >= 0.0) || !std::isfinite(target))
+    error->all(FLERR, "Compute linear/modes: FREQ {} must be a finite frequency >= 0 (Hz)", arg[4]);
   if (domain->dimension != 2)
     error->all(FLERR, "Compute linear/modes supports 2d only (dimension 3 is not done yet)");
   array_flag = 1;
@@ -63,6 +74,9 @@ void ComputeLinearModes::init()
 {
   pair = dynamic_cast<PairHertzLattice *>(force->pair_match("hertz/lattice", 1));
   if (!pair) error->all(FLERR, "Compute linear/modes requires pair_style hertz/lattice");
+  // a run (run 0 too) may follow a change of the state within one step:
+  // constraints, diameters, positions; solve again
+  solved_step = -1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -81,24 +95,26 @@ void ComputeLinearModes::solve()
 
   // proc 0: the modes; per atom ID the 2 nmodes shape values
   std::vector<double> by_tag(2 * nmodes * static_cast<size_t>(atom->map_tag_max), 0.0);
-  int solved = 1, unstable = 0, free_bodies = 0;
+  int status = static_cast<int>(granwave::ModesStatus::OK), unstable = 0, free_bodies = 0;
   if (comm->me == 0) {
+    // FREQ 0: the modes nearest w^2 = 0; w^2 beyond the spectrum (up to
+    // inf for an absurd FREQ) is clamped to its bound by lattice_modes
     const double w = 2.0 * M_PI * target;
-    // below every mode for FREQ 0 (w^2 = 0 may be one: a floating bead)
-    const double w2 = target > 0.0 ? w * w : -1.0;
     granwave::LatticeModes modes;
     const double start = MPI_Wtime();
     const granwave::LatticeMatrices matrices = granwave::assemble(state.natoms(), state.bonds);
-    solved = granwave::lattice_modes(matrices, state.mass, state.dof, nmodes, w2, modes) ? 1 : 0;
+    const granwave::ModesStatus solved =
+        granwave::lattice_modes(matrices, state.mass, state.dof, nmodes, w * w, modes);
+    status = static_cast<int>(solved);
     // |w^2| within round-off of 0: a body free of bonds (a bead whose bonds
     // all opened), not an instability
     const double zero = granwave::ZERO_MODE * granwave::stiffness_scale(matrices, state.mass,
                                                                         state.dof);
-    if (solved) {
+    if (solved == granwave::ModesStatus::OK) {
       for (int j = 0; j < nmodes; ++j) {
         // w^2 < 0, an unstable mode, as a negative frequency: never clipped to 0
         const double w2j = std::fabs(modes.w2[j]) <= zero ? 0.0 : modes.w2[j];
-        array[j][0] = std::copysign(std::sqrt(std::fabs(w2j)), w2j) / (2.0 * M_PI);
+        array[j][0] = hertz(w2j);
         if (w2j < 0.0) ++unstable;
         if (w2j == 0.0) ++free_bodies;
         array[j][1] = granwave::participation_ratio(modes.shape.col(j), state.dof);
@@ -106,8 +122,25 @@ void ComputeLinearModes::solve()
           for (int d = 0; d < 2; ++d)
             by_tag[2 * nmodes * (state.tag[k] - 1) + 2 * j + d] = modes.shape(2 * k + d, j);
       }
-      utils::logmesg(lmp, "Compute linear/modes: {} modes near {} Hz of {} atoms in {:.3g} s\n",
-                     nmodes, target, state.natoms(), MPI_Wtime() - start);
+      utils::logmesg(lmp,
+                     "Compute linear/modes: {} modes near {} Hz of {} atoms in {:.3g} s; checked: "
+                     "residuals below {:g} of the spectrum's scale, orthonormal, and {} "
+                     "eigenvalues in [{:.10g}, {:.10g}] Hz by an inertia count ({} shift(s))\n",
+                     nmodes, target, state.natoms(), MPI_Wtime() - start, granwave::MODE_RESIDUAL,
+                     modes.checked, hertz(modes.window[0]), hertz(modes.window[1]),
+                     modes.attempts);
+      if (modes.target_w2 != w * w)
+        utils::logmesg(lmp,
+                       "Compute linear/modes: FREQ {} Hz is {} every mode (the spectrum's bound "
+                       "is {:.10g} Hz): the {} {} modes\n",
+                       target, modes.target_w2 < w * w ? "above" : "below",
+                       hertz(modes.target_w2), nmodes,
+                       modes.target_w2 < w * w ? "highest" : "lowest");
+      if (modes.degenerate)
+        error->warning(FLERR,
+                       "Compute linear/modes: the farthest of the {} modes ties with a mode "
+                       "not returned, so the {} nearest {} Hz are not unique; N {} takes the "
+                       "whole tie", nmodes, nmodes, target, modes.checked);
       if (unstable)
         error->warning(FLERR,
                        "Compute linear/modes: {} of the {} modes have w^2 < 0 (negative "
@@ -120,10 +153,21 @@ void ComputeLinearModes::solve()
                        "not an instability", free_bodies, nmodes);
     }
   }
-  MPI_Bcast(&solved, 1, MPI_INT, 0, world);
-  if (!solved)
-    error->all(FLERR, "Compute linear/modes: the eigensolver did not converge (or fewer than "
-                      "N + 1 free components); try another N or FREQ");
+  MPI_Bcast(&status, 1, MPI_INT, 0, world);
+  switch (static_cast<granwave::ModesStatus>(status)) {
+    case granwave::ModesStatus::OK:
+      break;
+    case granwave::ModesStatus::TOO_FEW_FREE:
+      error->all(FLERR, "Compute linear/modes: fewer than N + 1 = {} free components; use a "
+                        "smaller N (or free more atoms from fix gear5's constraints)", nmodes + 1);
+    case granwave::ModesStatus::NO_STIFFNESS:
+      error->all(FLERR, "Compute linear/modes: no loaded bond acts on a free component (every "
+                        "mode is a zero mode); run with overlapping beads first");
+    case granwave::ModesStatus::NOT_CONVERGED:
+      error->all(FLERR, "Compute linear/modes: no result of the eigensolver passed its checks "
+                        "(residual, orthogonality, inertia count) in 4 shifts near FREQ; try "
+                        "another N or FREQ");
+  }
   // (memory->create makes the global array one contiguous block)
   MPI_Bcast(array[0], 2 * nmodes, MPI_DOUBLE, 0, world);
   granwave::spread_by_tag(lmp, by_tag, 2 * nmodes, groupbit, shapes);

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    granwave: compute linear/modes, normal modes of the packing's frozen
-   lattice near a frequency (linear_lattice.h, shift-invert with Spectra):
+   lattice near a frequency (lattice_modes.h, checked shift-invert Lanczos):
    frequencies and participation ratios as a global array, mode shapes per
    atom. See doc/compute_linear_modes.rst.
 ------------------------------------------------------------------------- */

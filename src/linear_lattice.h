@@ -23,8 +23,6 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
-#include <Spectra/MatOp/SparseSymShiftSolve.h>
-#include <Spectra/SymEigsShiftSolver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -164,88 +162,6 @@ inline void acceleration_amplitude_phase(std::complex<double> U, double w, doubl
   amp = w * w * std::abs(U);
   phase = amp > 0.0 ? std::arg(-U) : 0.0;
   if (phase <= -M_PI) phase = M_PI;    // -U = (-A, -0.0): the same angle
-}
-
-// Normal modes of the undamped lattice with its held and prescribed
-// components at rest: K_ff phi = w^2 M_ff phi, as the symmetric
-// M^{-1/2} K_ff M^{-1/2} psi = w^2 psi, the nmodes eigenvalues nearest
-// w2_target by shift-invert (Spectra on a sparse LU). w2 ascending; shapes
-// (2n x nmodes, component 2 i + d, zeros on held and prescribed ones) are
-// phi = M^{-1/2} psi, normalised to phi^T M phi = 1. False if the solver
-// did not converge or fewer than nmodes + 1 components are free.
-// The spectrum's scale: the largest K_kk / m over the free components (the
-// squared angular frequency of a component against its held neighbours).
-// |w^2| below ZERO_MODE times it is round-off of a zero mode (a free body).
-constexpr double ZERO_MODE = 1e-10;
-
-inline double stiffness_scale(const LatticeMatrices &m, const std::vector<double> &mass,
-                              const std::vector<Dof> &dof)
-{
-  double scale = 0.0;
-  for (int k = 0; k < static_cast<int>(dof.size()); ++k)
-    if (dof[k] == Dof::FREE) scale = std::max(scale, m.K.coeff(k, k) / mass[k / 2]);
-  return scale;
-}
-
-struct LatticeModes {
-  Eigen::VectorXd w2;
-  Eigen::MatrixXd shape;
-};
-
-inline bool lattice_modes(const LatticeMatrices &m, const std::vector<double> &mass,
-                          const std::vector<Dof> &dof, int nmodes, double w2_target,
-                          LatticeModes &out)
-{
-  const int ndof = static_cast<int>(dof.size());
-  std::vector<int> index(ndof, -1), free;
-  for (int k = 0; k < ndof; ++k)
-    if (dof[k] == Dof::FREE) {
-      index[k] = static_cast<int>(free.size());
-      free.push_back(k);
-    }
-  const int nfree = static_cast<int>(free.size());
-  if (nmodes < 1 || nfree < nmodes + 1) return false;
-  std::vector<Eigen::Triplet<double>> a;
-  for (int col = 0; col < m.K.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(m.K, col); it; ++it) {
-      const int row = static_cast<int>(it.row());
-      if (index[row] >= 0 && index[col] >= 0)
-        a.emplace_back(index[row], index[col],
-                       it.value() / std::sqrt(mass[row / 2] * mass[col / 2]));
-    }
-  Eigen::SparseMatrix<double> A(nfree, nfree);
-  A.setFromTriplets(a.begin(), a.end());
-
-  using Op = Spectra::SparseSymShiftSolve<double>;
-  Op op(A);
-  const int ncv = std::min(nfree, std::max(2 * nmodes + 1, 20));
-  Spectra::SymEigsShiftSolver<Op> eigs(op, nmodes, ncv, w2_target);
-  eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12, Spectra::SortRule::SmallestAlge);
-  if (eigs.info() != Spectra::CompInfo::Successful) return false;
-  out.w2 = eigs.eigenvalues();
-  const Eigen::MatrixXd psi = eigs.eigenvectors();
-  out.shape = Eigen::MatrixXd::Zero(ndof, nmodes);
-  for (int f = 0; f < nfree; ++f)
-    out.shape.row(free[f]) = psi.row(f) / std::sqrt(mass[free[f] / 2]);
-  return true;
-}
-
-// participation ratio of a mode shape (component 2 i + d): with p_i the
-// squared amplitude of bead i, (sum p)^2 / (n sum p^2) over the n beads
-// that have a free component; 1 for a mode spread evenly, 1/n on one bead
-inline double participation_ratio(const Eigen::VectorXd &shape, const std::vector<Dof> &dof)
-{
-  double s1 = 0.0, s2 = 0.0;
-  int n = 0;
-  for (int i = 0; 2 * i + 1 < static_cast<int>(shape.size()); ++i) {
-    if (dof[2 * i] != Dof::FREE && dof[2 * i + 1] != Dof::FREE) continue;
-    const double p = shape[2 * i] * shape[2 * i] + shape[2 * i + 1] * shape[2 * i + 1];
-    s1 += p;
-    s2 += p * p;
-    ++n;
-  }
-  return s2 > 0.0 ? s1 * s1 / (n * s2) : 0.0;
 }
 
 }    // namespace granwave

@@ -60,10 +60,14 @@ granwave_error_cases(linear_response linear_response.lmp
     "step_drive|fix drive is a step. the response is to a sine drive|drive=step"
     "nothing_free|Compute linear/response: no atom component is free|heldy=all|heldx=all")
 
-# compute linear/modes: a chain's analytic spectrum, serial and np 2; bad input.
+# compute linear/modes: its kernel against dense eigen-solves at every kind
+# of target; a chain's analytic spectrum, serial and np 2; bad input.
+granwave_kernel_test(test_lattice_modes)
 granwave_deck_check(linear_modes check_linear_modes.py)
 granwave_error_cases(linear_modes linear_modes.lmp
-    "negative_freq|FREQ -5 must be >= 0|freq=-5")
+    "negative_freq|FREQ -5 must be a finite frequency >= 0|freq=-5"
+    "infinite_freq|FREQ 1e400 must be a finite frequency >= 0|freq=1e400"
+    "too_few_free|fewer than N [+] 1 = 5 free components. use a smaller N|NX=3")
 
 # inputs/in.modes as shipped on settled packings: its dumps' columns,
 # M-orthonormal shapes, held components at rest, np 2 = serial.

@@ -4,7 +4,6 @@
 
 #include "linear_lattice.h"
 
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -173,82 +172,4 @@ TEST(LinearLattice, DampedBeadBetweenTwoWalls)
   acceleration_amplitude_phase(U[2], w, amp, phase);
   EXPECT_NEAR(amp, w * w * std::abs(want), 1e-12 * amp);
   EXPECT_NEAR(phase, std::arg(-want), 1e-12);
-}
-
-TEST(LinearLattice, ChainModesAreTheAnalyticOnes)
-{
-  // fixed-fixed chain of L - 1 free beads (x only): w_k = 2 sqrt(k/m)
-  // sin(k pi / (2 L)); the lowest four, and four near the band's middle
-  const int N = 40, L = N - 1;
-  const double d0 = 3e-7, r = 2 * R - d0;
-  const BondLaw b = law(0.0, 0.0);
-  const double k = hertz_tangent_stiffness(b.g, d0);
-  std::vector<LatticeBond> bonds;
-  for (int i = 0; i + 1 < N; ++i) bonds.push_back({i + 1, i, {r, 0.0}, 2 * R, b});
-  const LatticeMatrices m = assemble(N, bonds);
-  std::vector<double> mass(N, MASS);
-  std::vector<Dof> dof(2 * N, Dof::FREE);
-  for (int i = 0; i < N; ++i) dof[2 * i + 1] = Dof::HELD;
-  dof[0] = dof[2 * (N - 1)] = Dof::HELD;
-  auto w_of = [&](int mode) { return 2 * std::sqrt(k / MASS) * std::sin(mode * M_PI / (2 * L)); };
-  // below the lowest (modes 1-4), and between modes 20 and 21 (19-22)
-  const double mid = 0.5 * (w_of(20) * w_of(20) + w_of(21) * w_of(21));
-  for (const auto &[target, first] : {std::pair<double, int>{-1.0, 1}, {mid, 19}}) {
-    LatticeModes modes;
-    ASSERT_TRUE(lattice_modes(m, mass, dof, 4, target, modes));
-    for (int j = 0; j < 4; ++j) {
-      EXPECT_NEAR(std::sqrt(modes.w2[j]), w_of(first + j), 1e-9 * w_of(first + j)) << j;
-      // phi^T M phi = 1; a sine over the L - 1 free beads has participation
-      // (L / 2)^2 / ((L - 1) 3 L / 8)
-      EXPECT_NEAR(modes.shape.col(j).squaredNorm() * MASS, 1.0, 1e-9);
-      EXPECT_NEAR(participation_ratio(modes.shape.col(j), dof), 2.0 * L / (3.0 * (L - 1)), 1e-9);
-    }
-  }
-}
-
-TEST(LinearLattice, LatticeModesMatchADenseSolve)
-{
-  // a small triangular lattice with damping-free bonds of unequal overlaps,
-  // the bottom row held, the rest free: the eight modes nearest a target
-  // are those of a dense eigen-solve of the same matrices
-  const int nx = 6, ny = 5;
-  const BondLaw b = law(0.0, 0.0);
-  std::vector<double> x, y;
-  for (int row = 0; row < ny; ++row)
-    for (int c = 0; c < nx; ++c) {
-      x.push_back((c + 0.5 * (row % 2)) * (2 * R - 2e-7) + 1e-8 * std::sin(7.0 * c + row));
-      y.push_back(row * std::sqrt(3.0) / 2 * (2 * R - 2e-7) + 1e-8 * std::cos(3.0 * c * row));
-    }
-  const int n = nx * ny;
-  std::vector<LatticeBond> bonds;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < i; ++j) {
-      const double dx = x[i] - x[j], dy = y[i] - y[j];
-      if (dx * dx + dy * dy < 1.05 * 4 * R * R) bonds.push_back({i, j, {dx, dy}, 2 * R, b});
-    }
-  const LatticeMatrices m = assemble(n, bonds);
-  std::vector<double> mass(n);
-  for (int i = 0; i < n; ++i) mass[i] = MASS * (1.0 + 0.1 * (i % 3));
-  std::vector<Dof> dof(2 * n, Dof::FREE);
-  for (int c = 0; c < nx; ++c) dof[2 * c] = dof[2 * c + 1] = Dof::HELD;
-  // dense reference
-  std::vector<int> free;
-  for (int k = 0; k < 2 * n; ++k)
-    if (dof[k] == Dof::FREE) free.push_back(k);
-  const Eigen::MatrixXd K = Eigen::MatrixXd(m.K);
-  Eigen::MatrixXd A(free.size(), free.size());
-  for (size_t p = 0; p < free.size(); ++p)
-    for (size_t q = 0; q < free.size(); ++q)
-      A(p, q) = K(free[p], free[q]) / std::sqrt(mass[free[p] / 2] * mass[free[q] / 2]);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(A);
-  const Eigen::VectorXd all = dense.eigenvalues();
-  const double target = all[20] * 0.999 + all[21] * 0.001;
-  std::vector<double> nearest(all.data(), all.data() + all.size());
-  std::sort(nearest.begin(), nearest.end(),
-            [&](double a, double c) { return std::fabs(a - target) < std::fabs(c - target); });
-  nearest.resize(8);
-  std::sort(nearest.begin(), nearest.end());
-  LatticeModes modes;
-  ASSERT_TRUE(lattice_modes(m, mass, dof, 8, target, modes));
-  for (int j = 0; j < 8; ++j) EXPECT_NEAR(modes.w2[j], nearest[j], 1e-8 * all.maxCoeff()) << j;
 }
