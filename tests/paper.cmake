@@ -38,6 +38,9 @@ granwave_error_cases(drive_error drive_bad.lmp
     "window_too_long|window = 99 cycles of a 2-cycle drive. use -var window 1 or less|window=99"
     "window_zero|window = 0 cycles of a 2-cycle drive|window=0"
     "resume|resume must be no .* or yes .*, not maybe|window=1|resume=maybe")
+# inputs/in.linear against the response of the state its drive starts from
+# (not of the driven state at its last step), serial and np 2.
+granwave_deck_check(linear_deck check_linear_deck.py ${PROJECT_SOURCE_DIR}/inputs)
 # in.linear's own checks of its variables (before it reads its restart file)
 granwave_error_cases(linear_bad ../../inputs/in.linear
     "window_zero|in.linear needs window >= 1 cycle.*window 0,|window=0"

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""Time-domain lock-in against the linear response, per component, from a
-dump of inputs/in.linear (columns f_lock[1..4] and c_lin[1..4], last
-snapshot): the complex accelerations a e^{i phi} of both, over the beads
+"""Time-domain lock-in against the linear response of the state the drive
+starts from, per component, from a dump of inputs/in.linear (columns
+f_lock[1..4] and f_lin0[1..4], compute linear/response at step 0 kept by
+fix store/state; last snapshot): the complex accelerations a e^{i phi} of
+both, over the beads
 that move in that component, their complex correlation |<L, T>| / (|L| |T|)
 (1: the same map up to one complex factor), the phase of that factor, and
 the largest difference over the largest linear amplitude.
@@ -25,15 +27,18 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import granwave_io  # noqa: E402
 import module_help  # noqa: E402
 
+# in.linear's columns of the linear response at step 0 (LINEAR % 1 ... % 4)
+LINEAR = "f_lin0[%d]"
+
 
 def compare(columns):
     """{component: (correlation, phase of the factor, largest difference, beads)}"""
     out = {}
     for comp, k in (("x", 1), ("y", 3)):
-        amp_lin = columns["c_lin[%d]" % k]
+        amp_lin = columns[LINEAR % k]
         ok = amp_lin > 0
         t = columns["f_lock[%d]" % k][ok] * np.exp(1j * columns["f_lock[%d]" % (k + 1)][ok])
-        lin = amp_lin[ok] * np.exp(1j * columns["c_lin[%d]" % (k + 1)][ok])
+        lin = amp_lin[ok] * np.exp(1j * columns[LINEAR % (k + 1)][ok])
         inner = np.vdot(lin, t)
         corr = abs(inner) / np.sqrt(np.vdot(lin, lin).real * np.vdot(t, t).real)
         out[comp] = (float(corr), float(np.angle(inner)),
@@ -68,8 +73,8 @@ def difference_per_bead(columns):
     total = np.zeros(len(columns["id"]))
     for k in (1, 3):
         t = columns["f_lock[%d]" % k] * np.exp(1j * columns["f_lock[%d]" % (k + 1)])
-        lin = columns["c_lin[%d]" % k] * np.exp(1j * columns["c_lin[%d]" % (k + 1)])
-        total += np.where(columns["c_lin[%d]" % k] > 0, np.abs(t - lin) ** 2, 0.0)
+        lin = columns[LINEAR % k] * np.exp(1j * columns[LINEAR % (k + 1)])
+        total += np.where(columns[LINEAR % k] > 0, np.abs(t - lin) ** 2, 0.0)
     return np.sqrt(total)
 
 
@@ -102,7 +107,11 @@ def main():
         ap.error("--figure needs --bonds")
     for path in args.dumps:
         _, columns = granwave_io.read_dump(path)
-        missing = [c for c in ("f_lock[1]", "c_lin[1]") if c not in columns]
+        if "c_lin[1]" in columns and LINEAR % 1 not in columns:
+            sys.exit("ERROR: %s has c_lin columns, the linear response of the driven state at "
+                     "its last step (in.linear before 2026-12-22), not f_lin0, that of the state "
+                     "the drive starts from: run inputs/in.linear again" % path)
+        missing = [c for c in ("f_lock[1]", LINEAR % 1) if c not in columns]
         if missing:
             sys.exit("ERROR: %s has no column %s: a dump of inputs/in.linear?" % (path, missing[0]))
         for comp, (corr, phase, diff, n) in compare(columns).items():

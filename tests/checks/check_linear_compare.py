@@ -7,7 +7,8 @@ linear one, of the same norm times 0.75, gives correlation 1/sqrt(1 + 0.75^2)
 local dumps of a chain's bonds where bond k opens and closes for k % 3 ==
 1 and stays open for k % 3 == 2: the counts, and per bead its opening bonds
 against a difference planted on those beads (the correlation of the
-planted arrays).
+planted arrays). A dump with the old in.linear's c_lin columns (the
+driven state's response) is refused with an ERROR.
 
 usage: check_linear_compare.py TOOLS_DIR"""
 import os
@@ -38,7 +39,7 @@ def write(path, lock):
     with open(path, "w") as f:
         f.write("ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS ff ff pp\n"
                 "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id x y f_lock[1] f_lock[2] f_lock[3] f_lock[4] "
-                "c_lin[1] c_lin[2] c_lin[3] c_lin[4]\n" % n)
+                "f_lin0[1] f_lin0[2] f_lin0[3] f_lin0[4]\n" % n)
         for i in range(n):
             row = [i + 1, 0.001 * i, 0.0]
             for part in (lock, lin):
@@ -87,6 +88,16 @@ with tempfile.TemporaryDirectory() as tmp:
                                 "--figure", tmp + "/c.png"], capture_output=True, text=True,
                                check=True).stdout
     figure_made = os.path.getsize(tmp + "/c.png") > 1000
+    # a dump of the old in.linear (c_lin: the driven state's response at
+    # its last step) is refused, not compared
+    with open(tmp + "/scaled.dump") as f:
+        old = f.read().replace("f_lin0[", "c_lin[")
+    with open(tmp + "/old.dump", "w") as f:
+        f.write(old)
+    refused = subprocess.run([sys.executable, os.path.join(tools, "linear_compare.py"),
+                              tmp + "/old.dump"], capture_output=True, text=True)
+    assert refused.returncode != 0 and "ERROR:" in refused.stderr and "f_lin0" in refused.stderr, \
+        (refused.returncode, refused.stderr)
 print(out)
 print(bonds_out)
 m = re.search(r"over 3 dumps: (\d+) stay closed, (\d+) open and close, (\d+) stay open; per bead, "
