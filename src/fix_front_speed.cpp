@@ -59,7 +59,7 @@ FixFrontSpeed::FixFrontSpeed(LAMMPS *lmp, int narg, char **arg) :
 
   array_flag = 1;
   size_array_rows = nrows;
-  size_array_cols = 3;
+  size_array_cols = 4;
   global_freq = nevery;
   extarray = 0;
   restart_global = 1;
@@ -112,12 +112,14 @@ void FixFrontSpeed::end_of_step()
 }
 
 /* ----------------------------------------------------------------------
-   row i: fitted front velocity, its standard error, number of samples
+   row i: fitted front velocity, its standard error, number of samples,
+   1 if the front went beyond xhi (the fit spans the whole window)
 ------------------------------------------------------------------------- */
 
 double FixFrontSpeed::compute_array(int i, int j)
 {
   const double *s = &sums[static_cast<size_t>(i) * granwave::LINE_NSUMS];
+  if (j == 3) return passed[i];
   if (j == 2) return s[0];
   const granwave::LineFit fit = granwave::line_fit(s);
   return j == 0 ? fit.v : fit.v_error;

@@ -22,10 +22,14 @@ granwave_deck_check(static_equilibrium check_static.py ${PROJECT_SOURCE_DIR}/inp
 granwave_error_cases(static_bad ../../inputs/in.static
     "engine|in.static needs -var engine granwave .pair hertz/lattice., not stock|engine=stock")
 
-# in.pulse's front option; tools/regime.py (b against the amplitude over the
-# static overlap) on planted sweeps (no LAMMPS run).
+# in.pulse's front option; whether its front reached the far wall or it
+# stopped at tmax (the .speed rows' passed flag, the depth fits without
+# them); tools/regime.py (b against the amplitude over the static overlap)
+# on planted sweeps (no LAMMPS run).
 granwave_error_cases(pulse_bad ../../inputs/in.pulse
     "frontat|in.pulse frontat must be 0 .* not 1.5|frontat=1.5")
+granwave_deck_check(pulse_arrival check_pulse_arrival.py ${PROJECT_SOURCE_DIR}/inputs
+                    ${PROJECT_SOURCE_DIR}/tools)
 add_test(NAME regime_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_regime_tool.py
          ${PROJECT_SOURCE_DIR}/tools)
 

@@ -42,29 +42,43 @@ def fitted_rows(h):
     return h > 0
 
 
-def depth_profile(v, D):
+def depth_profile(v, D, passed=None):
     """Claims of Fig. 3/4 for one per-row front velocity profile v[row]. The
-    fits use the rows below the free surface (h > 0); the surface row, whose
-    beads have no neighbours above, is reported on its own."""
+    fits use the rows below the free surface (h > 0) whose front passed the
+    fit window (passed[row], fix front/speed's column 4; all if None): a row
+    whose front stalled in the window, or a run stopped at tmax, has a fit
+    of part of it. The surface row, whose beads have no neighbours above,
+    is reported on its own. nan where a measure has no row left (a half,
+    the surface row); a ValueError if fewer than 3 rows are left in all."""
     n = len(v)
     h = depth(n, D)
-    ok = fitted_rows(h)
-    b, b_err = power_law(h, v)
+    passed = np.ones(n, bool) if passed is None else np.asarray(passed, bool)
+    ok = fitted_rows(h) & passed
+    if ok.sum() < 3:
+        raise ValueError("the front passed the fit window in %d of the %d rows below the "
+                         "surface: no depth profile" % (ok.sum(), fitted_rows(h).sum()))
+    b, b_err = power_law(h[ok], v[ok])
     # lower and upper half separately: how much the exponent depends on the range
-    half = n // 2
-    b_low = power_law(h[:half], v[:half])[0]
-    b_up = power_law(h[half:], v[half:])[0]
+    half = np.arange(n) < n // 2
+    b_low = power_law(h[ok & half], v[ok & half])[0] if (ok & half).sum() >= 3 else np.nan
+    b_up = power_law(h[ok & ~half], v[ok & ~half])[0] if (ok & ~half).sum() >= 3 else np.nan
     slope, slope_err = linear_slope(h[ok], v[ok])
     k = max(2, n // 10)
-    top = slice(n - 1 - k, n - 1)      # the k rows below the surface row
-    surface, bottom = float(v[top].mean()), float(v[:k].mean())
+    top = np.zeros(n, bool)
+    top[n - 1 - k:n - 1] = True          # the k rows below the surface row
+    bottom = np.zeros(n, bool)
+    bottom[:k] = True
+    surface_mean = float(v[top & ok].mean()) if (top & ok).any() else np.nan
+    bottom_mean = float(v[bottom & ok].mean()) if (bottom & ok).any() else np.nan
     # the continuum law's ratio between the same rows: (h_top / h_bottom)^(1/6)
-    ratio_continuum = (h[top].mean() / h[:k].mean()) ** (1 / 6)
+    ratio_continuum = (h[top].mean() / h[bottom].mean()) ** (1 / 6)
     return dict(rows=n, mean=float(v[ok].mean()), exponent=b, exponent_err=b_err,
                 exponent_lower_half=b_low, exponent_upper_half=b_up,
-                slope=slope, slope_err=slope_err, surface=surface, bottom=bottom,
-                ratio=surface / bottom, ratio_continuum=float(ratio_continuum), band=k,
-                surface_row=float(v[-1]))
+                slope=slope, slope_err=slope_err, surface=surface_mean, bottom=bottom_mean,
+                ratio=surface_mean / bottom_mean,
+                ratio_continuum=float(ratio_continuum), band=k,
+                surface_row=float(v[-1]) if passed[-1] else np.nan,
+                rows_not_passed=[int(r) for r in np.nonzero(~passed)[0]])
 
 
 def speed_vs_time(steps, xf, dt, width, nwin=6):

@@ -15,5 +15,5 @@ $L -in $I/in.packing -var inputs $I -var Y $Y -var NX $NX -var NY $NY -var out $
 /usr/bin/time -f "equilibrate wall %e s" $L -in $I/in.equilibrate -var inputs $I -var Y $Y -var in $tag.pack -var out $tag.eq -log $tag.eq.log >/dev/null
 grep -E "settled|without drag" $tag.eq.log | grep -v print
 /usr/bin/time -f "pulse wall %e s" $L -in $I/in.pulse -var inputs $I -var Y $Y -var in $tag.eq -var dumpdt 1e-4 -var tmax ${TMAX:-0.012} -var out $tag -log $tag.pulse.log >/dev/null
-grep "front reached" $tag.pulse.log | grep -v print
+grep -E "front reached|WARNING: in.pulse stopped" $tag.pulse.log | grep -v print
 /usr/bin/python3 $R/tools/front.py --Y $Y --log $tag.pulse.log --quiet $tag

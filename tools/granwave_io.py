@@ -5,7 +5,7 @@ that the analyses share.
   read_dump(path)    last snapshot of a LAMMPS text dump: (step, {column: array}), sorted by id
   read_frames(path)  every snapshot of one: (steps, {column: array[frame, atom]}), sorted by id
   read_front(path)   fix ave/time vector file of compute wave/front: (steps, x[frame, row])
-  read_speed(path)   in.pulse's per-row fix front/speed table: (row, v, v_error, samples)
+  read_speed(path)   in.pulse's per-row fix front/speed table: (row, v, v_error, samples, passed)
   read_local(path)   dump local of compute contact/local: (id1, id2, overlap, force, angle) rows
   read_timestep(log) the time step a run used, from its LAMMPS log
   read_course(path)  in.drive's .ycourse: (steps, t, near, far, all), one row per step
@@ -81,9 +81,15 @@ def read_front(path):
 
 
 def read_speed(path):
-    """Per-row front velocity table of in.pulse (row 0 at the bottom)."""
+    """Per-row front velocity table of in.pulse (row 0 at the bottom): row,
+    v, v_error, samples, and passed (True where the front went beyond 80 %
+    of the width, so that the fit spans the whole window). A BadInput for a
+    table without the passed column (in.pulse before 2026-12-22)."""
     a = np.loadtxt(path, ndmin=2)
-    return a[:, 0].astype(int), a[:, 1], a[:, 2], a[:, 3].astype(int)
+    if a.shape[1] != 5:
+        raise BadInput("%s: expected the columns row v v_error samples passed (a .speed of "
+                       "in.pulse before 2026-12-22 lacks passed: run the pulse again)" % path)
+    return a[:, 0].astype(int), a[:, 1], a[:, 2], a[:, 3].astype(int), a[:, 4] > 0
 
 
 def read_course(path):

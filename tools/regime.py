@@ -13,9 +13,9 @@ each amplitude A (units of D) in.pulse twice, with the paper's front (the
 most energetic bead of each row) and with the displacement front (the
 leading bead displaced by F A D, in.pulse -var frontat F): DIR/A<A>_energy.*
 and DIR/A<A>_displacement.*. report (one panel per DIR): per run, b and its standard error
-over the rows below the surface where the front crossed the fit window
-forwards (rows without samples or with v <= 0 are counted; fewer than half
-with a front: none),
+over the rows below the surface where the front crossed the whole fit
+window forwards (rows without samples, whose front did not pass 80 % of
+the width, or with v <= 0 are counted; fewer than half with a front: none),
 the mean front velocity, and A D over the mean static overlap of the loaded
 inclined bonds (their smallest and largest row means too): the continuum
 law b = 1/6 holds where the pulse is small against the static overlap;
@@ -73,8 +73,11 @@ def run(a):
                 for suffix in ("", ".dump"):
                     os.replace(os.path.join(a.dir, out + ".network" + suffix),
                                os.path.join(a.dir, "network" + suffix))
-            print("A = %g D, %s front: %s" % (amp, front, [line for line in log.splitlines()
-                                                           if line.startswith("front reached")][-1]))
+            # the deck's last word on the front: reached the far wall, or a
+            # WARNING that it stopped at tmax before
+            print("A = %g D, %s front: %s" % (amp, front, [
+                line for line in log.splitlines()
+                if line.startswith(("front reached", "WARNING: in.pulse stopped"))][-1]))
 
 
 def overlaps(bonds, y_of_id, D):
@@ -88,12 +91,13 @@ def overlaps(bonds, y_of_id, D):
     return float(overlap[sel].mean()), float(means.min()), float(means.max())
 
 
-def depth_exponent(row, v, samples, D, nrows):
+def depth_exponent(row, v, samples, passed, D, nrows):
     """b, its error and the mean velocity over the rows below the surface whose
-    front crossed the fit window forwards (samples, v > 0); None if fewer
-    than half of those rows have one; the number of rows without."""
+    front crossed the whole fit window forwards (samples, passed, v > 0);
+    None if fewer than half of those rows have one; the number of rows
+    without."""
     h = analysis.depth(nrows, D)[row]
-    ok = (samples > 0) & (v > 0) & analysis.fitted_rows(h)
+    ok = (samples > 0) & passed & (v > 0) & analysis.fitted_rows(h)
     if ok.sum() < 0.5 * analysis.fitted_rows(h).sum() or ok.sum() < 3:
         return None, None, None, int((~ok & analysis.fitted_rows(h)).sum())
     b, err = analysis.power_law(h[ok], v[ok])
@@ -111,8 +115,8 @@ def sweep(path):
     runs = []
     for speed in glob.glob(os.path.join(path, "A*_*.speed")):
         m = re.match(r"A([-+.0-9e]+)_(\w+)\.speed$", os.path.basename(speed))
-        row, v, _, samples = granwave_io.read_speed(speed)
-        b, err, mean, missing = depth_exponent(row, v, samples, D, len(row))
+        row, v, _, samples, passed = granwave_io.read_speed(speed)
+        b, err, mean, missing = depth_exponent(row, v, samples, passed, D, len(row))
         runs.append(dict(A=float(m.group(1)), front=m.group(2),
                          ratio=float(m.group(1)) * D / mean_d, b=b, b_err=err, mean=mean,
                          rows_without_front=missing))

@@ -62,8 +62,17 @@ def pulses(out, sc, res):
     figs.append(fg.kemap(out, panels))
 
     def profile(name):
-        row, v, err, n = read_speed(path(name, ".speed"))
-        return an.depth(len(v), D), v, err
+        """h, v and its error per row (nan where the front did not pass the
+        fit window, left out of fits and figures) and the depth profile"""
+        row, v, err, n, passed = read_speed(path(name, ".speed"))
+        try:
+            prof = an.depth_profile(v, D, passed)
+        except ValueError as e:
+            raise BadInput("%s: %s" % (path(name, ".speed"), e))
+        res["rows_not_passed"][name] = prof["rows_not_passed"]
+        return an.depth(len(v), D), np.where(passed, v, np.nan), np.where(passed, err, np.nan), prof
+
+    res["rows_not_passed"] = {}
 
     # Fig. 3: two gravities and the half-height box
     curves = []
@@ -73,17 +82,15 @@ def pulses(out, sc, res):
             # a stronger gravity's run that did not finish: the report says so
             res.setdefault("not_run", []).append(sc["gravity"][g])
             continue
-        h, v, err = profile(sc["gravity"][g])
-        res["depth_g%g" % g] = an.depth_profile(v, D)
+        h, v, err, res["depth_g%g" % g] = profile(sc["gravity"][g])
         curves.append(("%dx%d, g = %g m/s^2" % (sc["NX"], sc["NY"], g), h, v, err))
-    h2, v2, e2 = profile(sc["half"])
-    res["depth_half"] = an.depth_profile(v2, D)
-    h1, v1, _ = profile(sc["gravity"][gravities[0]])
+    h2, v2, e2, res["depth_half"] = profile(sc["half"])
+    h1, v1, _, _ = profile(sc["gravity"][gravities[0]])
     k = len(v2)
     diff = v2 - v1[-k:]          # same depths: the top k rows of the full box
-    res["half_vs_full"] = dict(mean_offset=float(diff.mean()),
-                               shape_rms=float(np.std(diff)),
-                               full_range=float(np.ptp(v1[-k:])))
+    res["half_vs_full"] = dict(mean_offset=float(np.nanmean(diff)),
+                               shape_rms=float(np.nanstd(diff)),
+                               full_range=float(np.nanmax(v1[-k:]) - np.nanmin(v1[-k:])))
     curves.append(("%dx%d (half height), g = %g m/s^2" % (sc["NX"], sc["NY"] // 2, gravities[0]),
                    h2, v2, e2))
     figs.append(fg.depth_curves(out, "fig3_depth_gravity.png",
@@ -93,14 +100,13 @@ def pulses(out, sc, res):
     # Fig. 4: amplitudes, mean removed
     curves = []
     for A, name in sc["amplitudes"].items():
-        h, v, err = profile(name)
-        res["depth_A%g" % A] = an.depth_profile(v, D)
+        h, v, err, res["depth_A%g" % A] = profile(name)
         mean = res["depth_A%g" % A]["mean"]
         curves.append(("A = %g D, <v> = %.2f m/s" % (A, mean), h, v - mean, err))
     figs.append(fg.depth_curves(out, "fig4_amplitude.png",
                                 "front velocity vs depth, mean <v> removed, g = 9.81 m/s^2",
                                 curves, "v - <v> (m/s)"))
-    res["depth_poly"] = an.depth_profile(profile(sc["poly"])[1], D)
+    res["depth_poly"] = profile(sc["poly"])[3]
     res["poly_vs_mono_speed"] = res["depth_poly"]["mean"] / res["depth_A0.01"]["mean"]
 
     # Fig. 5: front speed versus time
@@ -467,6 +473,13 @@ def drive_rows(res, sc):
     return rows + [""]
 
 
+def not_passed_text(rows):
+    """The rows left out of the depth fits, per run; "in every row" if none."""
+    out = ["%s: rows %s" % (name, ", ".join(map(str, r))) for name, r in sorted(rows.items()) if r]
+    return ("it did so in every row of every pulse" if not out else
+            "left out, rows from 0 at the bottom: " + "; ".join(out))
+
+
 def markdown(size, sc, res, figs, timings):
     gravities = sc["gravities"]
     g1, g4 = ("depth_g%g" % g for g in gravities)
@@ -490,9 +503,9 @@ def markdown(size, sc, res, figs, timings):
         "sqrt(3)/2 D. Exponent b: fit v = c h^b over the rows with h > 0 (standard error of "
         "the log-log least squares; in brackets b of the lower and the upper half of the "
         "rows). All fits, means <v> and slopes dv/dh use the rows below the free surface "
-        "(h > 0). Surface/bottom: mean v of the %d rows below the surface row and of the "
+        "(h > 0) whose front passed 80 %% of the width (%s). Surface/bottom: mean v of the %d rows below the surface row and of the "
         "bottom %d rows, next to the continuum law's (h_top/h_bottom)^(1/6) for the same rows."
-        % (r1["band"], r1["band"]), "",
+        % (not_passed_text(res["rows_not_passed"]), r1["band"], r1["band"]), "",
         "| paper's claim | measured |", "|---|---|",
         "| v(h) much weaker than the continuum v ~ h^(1/6) (b = 0.167) | b = %s +- %s "
         "[%s, %s] at g; surface/bottom = %s (continuum: %s) |"

@@ -38,6 +38,7 @@ def check_front():
                 log = dc.run("front_row.lmp", tmp, np_, NX=nx, out="row%d" % np_, frontat=lead)
                 line = [l for l in log.splitlines() if l.startswith("front speed")][-1].split()
                 speeds.append((float(line[2]), float(line[4]), float(line[6])))
+                assert line[8] == "1", line    # the front went through the window
             a1 = open(os.path.join(tmp, "row1.front")).read()
             a2 = open(os.path.join(tmp, "row2.front")).read()
             fronts[lead] = dc.granwave_io.read_front(os.path.join(tmp, "row1.front"))[1][:, 0]
@@ -68,6 +69,13 @@ def check_front():
                                       "most energetic bead", v_front, v_err, nsamples, fraction,
                                       v_track, rel))
             assert rel < 0.01, "front speed differs from direct tracking by more than 1 %"
+    # stopped with the front at 40 % of the row (0.5 ms at 50 m/s): a fit of
+    # part of the window, column 4 says so
+    with tempfile.TemporaryDirectory() as tmp:
+        log = dc.run("front_row.lmp", tmp, 1, NX=nx, out="short", nsteps=1000)
+        line = [l for l in log.splitlines() if l.startswith("front speed")][-1].split()
+        print("stopped at 40 %%: %d samples, passed %s" % (float(line[6]), line[8]))
+        assert float(line[6]) > 0 and line[8] == "0", line
     # a bead reaches half the step just after its energy peaks: the two
     # fronts differ, by at most one bead
     ahead = fronts[0.5] - fronts[0]

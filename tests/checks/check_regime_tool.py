@@ -4,9 +4,10 @@ inclined bonds with overlaps 1e-7 and 3e-7 m in alternate rows (mean 2e-7,
 row means 1e-7 and 3e-7 m) and per-row front velocities v = c h^b with b
 planted per run (1/6 at A = 1e-4 D, 0.01 at A = 0.01 D); a run whose rows
 have no samples in their lower half gives b from the upper half only, one
-whose front runs backwards in most rows has none. The report's b equal the
-planted ones to 1e-9, A D / overlap is A D / 2e-7, the rows without a
-front are counted.
+whose front runs backwards in most rows has none; rows whose front did
+not pass the fit window (passed 0, a slow partial fit) are left out. The
+report's b equal the planted ones to 1e-9, A D / overlap is A D / 2e-7,
+the rows without a front are counted.
 
 usage: check_regime_tool.py TOOLS_DIR"""
 import json
@@ -23,7 +24,9 @@ import analysis  # noqa: E402
 
 D, nrows, nx = 1e-3, 21, 10
 h = analysis.depth(nrows, D)
-planted = {("0.0001", "energy"): 1 / 6, ("0.01", "energy"): 0.01, ("0.01", "displacement"): 0.02}
+planted = {("0.0001", "energy"): 1 / 6, ("0.01", "energy"): 0.01, ("0.01", "displacement"): 0.02,
+           ("0.001", "energy"): 0.05}
+STALLED = range(3, 7)      # A = 0.001 D: these rows' front stalled in the window
 
 with tempfile.TemporaryDirectory() as tmp:
     ids, ys, bonds = [], [], []
@@ -48,17 +51,23 @@ with tempfile.TemporaryDirectory() as tmp:
     for (amp, front), b in planted.items():
         v = 30 * np.where(h > 0, h, 1) ** b
         samples = np.full(nrows, 50)
+        passed = np.ones(nrows, int)
         if front == "displacement":
             samples[:nrows // 2 - 1] = 0          # fewer than half the rows without: still fitted
             v[:nrows // 2 - 1] = 0
+            passed[:nrows // 2 - 1] = 0
+        if amp == "0.001":
+            # a slow fit of part of the window (in.pulse stopped at tmax)
+            v[list(STALLED)] = 0.276
+            passed[list(STALLED)] = 0
         with open(os.path.join(tmp, "A%s_%s.speed" % (amp, front)), "w") as f:
-            f.write("# row v(m/s) v_error(m/s) samples\n")
+            f.write("# row v(m/s) v_error(m/s) samples passed\n")
             for r in range(nrows):
-                f.write("%d %.17g 0.01 %d\n" % (r, v[r], samples[r]))
+                f.write("%d %.17g 0.01 %d %d\n" % (r, v[r], samples[r], passed[r]))
     with open(os.path.join(tmp, "A1e-06_energy.speed"), "w") as f:
-        f.write("# row v(m/s) v_error(m/s) samples\n")
+        f.write("# row v(m/s) v_error(m/s) samples passed\n")
         for r in range(nrows):
-            f.write("%d %g 0.01 40\n" % (r, -5.0 if r % 4 else 5.0))
+            f.write("%d %g 0.01 40 1\n" % (r, -5.0 if r % 4 else 5.0))
     out = subprocess.run([sys.executable, os.path.join(tools, "regime.py"), "report", tmp,
                           "--json", os.path.join(tmp, "r.json"), "--figure",
                           os.path.join(tmp, "r.png")], capture_output=True, text=True,
@@ -74,7 +83,8 @@ for (amp, front), b in planted.items():
     r = runs[("%g" % float(amp), front)]
     assert abs(r["b"] - b) < 1e-9, r
     assert abs(r["ratio"] - float(amp) * D / 2e-7) < 1e-9 * r["ratio"], r
-    assert r["rows_without_front"] == (nrows // 2 - 1 if front == "displacement" else 0), r
+    assert r["rows_without_front"] == (nrows // 2 - 1 if front == "displacement" else
+                                       len(STALLED) if amp == "0.001" else 0), r
 bad = runs[("1e-06", "energy")]
 assert bad["b"] is None and bad["rows_without_front"] == 15, bad
 print("PASS")
