@@ -38,18 +38,20 @@ COLUMNS = ("id", "x", "y", "vx", "vy", "diameter") + LOCKIN + ("dx", "dy", "d",
                                                                "ux_mean", "uy_mean")
 
 
-def window_columns(d, path):
+def window_columns(d, path, snapshot=True):
     """The columns of one of in.drive's window dumps ({column: array}, as
     granwave_io.read_dump gives them) under the names of COLUMNS: the fix
     lockin of the acceleration (f_lock*[1..6]) as LOCKIN, the displacement's
-    (f_disp*[1..6]) as DISPLACEMENT, compute displace/atom as SNAPSHOT. A
-    BadInput naming path and the column if one is missing or not finite."""
+    (f_disp*[1..6]) as DISPLACEMENT, compute displace/atom as SNAPSHOT (not
+    required with snapshot False: the measures read it of the last window
+    only). A BadInput naming path and the column if one is missing or not
+    finite."""
     out = {}
     for k, v in d.items():
         m = re.match(r"f_(lock|disp)\w*\[([1-6])\]$", k)
         out[(LOCKIN if m.group(1) == "lock" else DISPLACEMENT)[int(m.group(2)) - 1]
             if m else SNAPSHOT.get(k, k)] = v
-    for k in COLUMNS:
+    for k in COLUMNS if snapshot else tuple(c for c in COLUMNS if c not in SNAPSHOT.values()):
         if k not in out:
             raise BadInput("%s: no column %s (in.drive's window dumps have %s)"
                              % (path, k, " ".join(COLUMNS)))
@@ -60,11 +62,11 @@ def window_columns(d, path):
     return out
 
 
-def lockin_maps(d, nx, path="window"):
+def lockin_maps(d, nx, path="window", snapshot=True):
     """A window's columns (window_columns) on the lattice grid [row, column]
     of a packing of rows of nx beads; a BadInput naming path if the beads
     are not such rows."""
-    d = window_columns(d, path)
+    d = window_columns(d, path, snapshot)
     try:
         idx = lattice(d["x"], d["y"], nx)
     except ValueError as e:

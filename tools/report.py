@@ -125,6 +125,9 @@ def pulses(out, sc, res):
 
 
 WINDOWS = (("last", ".dump"), ("prev", ".prev.dump"), ("early", ".early.dump"))
+# the windows whose snapshot displacement (drive.SNAPSHOT) the measures read;
+# the map files leave it out of the others
+SNAPSHOT_WINDOWS = ("last",)
 
 
 def maps_file(size, key):
@@ -163,8 +166,12 @@ def drive_data(out, sc, key):
 
 
 def save_maps(path, windows, course, bonds, meta):
-    """drive_data's output as one map file (granwave_io.write_maps)."""
-    write_maps(path, dict(windows, course=dict(zip(("step", "t", "near", "far", "all"), course)),
+    """drive_data's output as one map file (granwave_io.write_maps), the
+    snapshot displacement of the last window only."""
+    kept = {w: {k: v for k, v in cols.items()
+                if w in SNAPSHOT_WINDOWS or k not in dr.SNAPSHOT.values()}
+            for w, cols in windows.items()}
+    write_maps(path, dict(kept, course=dict(zip(("step", "t", "near", "far", "all"), course)),
                           bonds=dict(id1=bonds[:, 0], id2=bonds[:, 1])), meta)
 
 
@@ -176,7 +183,8 @@ def load_maps(path):
             raise BadInput("%s: no %s in the map file" % (path, k))
     c = w.pop("course")
     b = w.pop("bonds")
-    windows = {k: dr.window_columns(v, "%s (%s window)" % (path, k)) for k, v in w.items()}
+    windows = {k: dr.window_columns(v, "%s (%s window)" % (path, k), k in SNAPSHOT_WINDOWS)
+               for k, v in w.items()}
     return (windows, tuple(c[k] for k in ("step", "t", "near", "far", "all")),
             np.stack([b["id1"], b["id2"]], 1).astype(int), meta)
 
@@ -186,7 +194,7 @@ def drive_grids(windows, meta, nx, where):
     the window's file, for errors."""
     grids = {}
     for w, _ in WINDOWS:
-        grids[w] = dr.lockin_maps(windows[w], nx, where(w))
+        grids[w] = dr.lockin_maps(windows[w], nx, where(w), w in SNAPSHOT_WINDOWS)
         grids[w]["time"] = meta[w + "_time"]
     return grids
 

@@ -131,7 +131,8 @@ def report_only(out):
 
 def check_maps(out, scratch):
     """The drive's data as a map file (rp.save_maps) reads back to the
-    float32 of every column; the report redrawn from map files alone gives
+    float32 of every column (the snapshot displacement of the last window
+    only); the report redrawn from map files alone gives
     the same verdicts; a map or window dump with a missing column, another
     packing's size or a NaN stops with an ERROR naming file and column."""
     sc = pipeline.scenes("test")
@@ -142,6 +143,9 @@ def check_maps(out, scratch):
         back = rp.load_maps(path)
         for w, cols in data[0].items():
             for k, v in cols.items():
+                if w not in rp.SNAPSHOT_WINDOWS and k in dr.SNAPSHOT.values():
+                    assert k not in back[0][w], (key, w, k)    # left out of the file
+                    continue
                 assert (back[0][w][k] == v.astype(np.float32)).all(), (key, w, k)
         assert all((a.astype(np.float32) == b).all() for a, b in zip(data[1], back[1]))
         assert (back[2] == data[2]).all() and back[3] == data[3]
@@ -218,6 +222,7 @@ def _nan_in(lines, column):
 
 
 sys.path.insert(0, tools)
+import drive as dr  # noqa: E402
 import granwave_io  # noqa: E402
 import numpy as np  # noqa: E402
 import pipeline  # noqa: E402
