@@ -1,11 +1,12 @@
 /* ----------------------------------------------------------------------
    granwave: fix lockin
 
-   Every step from t = start on, each atom's x and y acceleration a is
-   projected on (cos wt, sin wt, 1) and the products are summed; the Gram
-   matrix of the basis is common to all atoms. The sums of a cycle
-   [start + kP, start + (k+1)P) are committed when the first sample of the
-   next cycle arrives, and only committed (whole) cycles enter the output:
+   Every step (or every N steps: keyword every) from t = start on, each
+   atom's x and y acceleration a is projected on (cos wt, sin wt, 1) and
+   the products are summed; the Gram matrix of the basis is common to all
+   atoms. The sums of a cycle [start + kP, start + (k+1)P) are committed at
+   its last sample (the next one falls into the next cycle), and only
+   committed (whole) cycles enter the output:
    the least-squares fit a = p0 cos + p1 sin + p2 = A sin(wt + phi) + p2.
    All sums are per-atom state that migrates, follows sorting and is
    written to restart files, so a restarted drive continues its lock-in.
@@ -49,6 +50,11 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "start") == 0) {
       tstart = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (tstart < 0.0) error->all(FLERR, "Illegal fix lockin command: start must be >= 0");
+    } else if (strcmp(arg[iarg], "every") == 0) {
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nevery < 1)
+        error->all(FLERR, "Illegal fix lockin every {}: must be >= 1 (sample every N steps)",
+                   arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "accel") == 0 || strcmp(arg[iarg], "signal") == 0) {
       // accel f_ID is signal f_ID; signal also takes a compute (c_ID)
       const bool accel = arg[iarg][0] == 'a';
@@ -110,9 +116,11 @@ int FixLockin::setmask()
 void FixLockin::init()
 {
   clock.anchor(update->ntimestep, update->dt);
-  if (update->dt * freq > 0.5)
-    error->all(FLERR, "Fix lockin: a drive period of {} s is shorter than two timesteps",
-               1.0 / freq);
+  if (nevery * update->dt * freq > 0.5)
+    error->all(FLERR,
+               "Fix lockin: a drive period of {} s is shorter than two samples ({} s apart: "
+               "every {} timesteps); sample more often",
+               1.0 / freq, nevery * update->dt, nevery);
 
   accel_fix = nullptr;
   signal_compute = nullptr;
@@ -186,12 +194,18 @@ void FixLockin::reset_dt()
 
 /* ----------------------------------------------------------------------
    the set-up state of the first run is the sample at t = 0; a later run
-   continues from the step its predecessor sampled last
+   continues from the step its predecessor sampled last. Samples fall on
+   the multiples of every (end_of_step is called on those only), so a run
+   continued from a restart file written between them samples as the
+   uninterrupted one
 ------------------------------------------------------------------------- */
 
 void FixLockin::setup(int /*vflag*/)
 {
-  if (update->ntimestep != last_step) sample();
+  if (update->ntimestep != last_step && update->ntimestep % nevery == 0)
+    sample();
+  else if (signal_compute)
+    modify->addstep_compute((update->ntimestep / nevery) * nevery + nevery);
 }
 
 void FixLockin::end_of_step()
@@ -210,7 +224,9 @@ void FixLockin::sample()
   const double cycles = (t - tstart) * freq + 1e-9;
   if (cycles < 0.0) return;
   const bigint k = static_cast<bigint>(std::floor(cycles));
-  if (cycle >= 0 && k > cycle) commit();
+  // (a cycle is committed at its last sample, below; a partial one here
+  // only if the time step changed since)
+  if (cycle >= 0 && k > cycle && nsamples_partial > 0.0) commit();
   cycle = k;
 
   const Eigen::Vector3d phi = granwave::lockin_basis(omega * t);
@@ -237,7 +253,7 @@ void FixLockin::sample()
       signal_compute->invoked_flag |= Compute::INVOKED_PERATOM;
     }
     // a compute that tallies during the force evaluation must know it is due
-    modify->addstep_compute(update->ntimestep + 1);
+    modify->addstep_compute(update->ntimestep + nevery);
     double *const *value = signal_compute->array_atom;
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & gbit) add(i, value[i][0], value[i][1]);
@@ -256,6 +272,11 @@ void FixLockin::sample()
         add(i, fm * f[i][0], fm * f[i][1]);
       }
   }
+  // the cycle's last sample: the next falls into the next cycle. Committed
+  // now, so that output at a window's end has its last cycle whatever the
+  // sampling
+  const double next = (clock.time(update->ntimestep + nevery) - tstart) * freq + 1e-9;
+  if (static_cast<bigint>(std::floor(next)) > k) commit();
 }
 
 /* ----------------------------------------------------------------------
@@ -350,6 +371,7 @@ granwave::RestartArgs FixLockin::restart_args() const
       .choice("group", igroup, granwave::group_choices(group->names, group->ngroup))
       .number("frequency", freq)
       .number("start", tstart)
+      .number("every", nevery)
       .text("signal", id_signal);
 }
 

@@ -134,8 +134,16 @@ def check_contacts():
 
 
 def check_lockin():
+    for every, n1 in ((1, 1500), (7, 1503)):
+        lockin_restart_np2(every, n1)
+
+
+def lockin_restart_np2(every, n1):
+    """run, restart after n1 steps and continue, np 2; sampled every EVERY
+    steps (n1 = 1503, between two samples of every 7)"""
     with tempfile.TemporaryDirectory() as tmp:
-        run = lambda np_=1, **kw: dc.run("lockin_scene.lmp", tmp, np_, inputs=inputs, **kw)
+        run = lambda np_=1, **kw: dc.run("lockin_scene.lmp", tmp, np_, inputs=inputs,
+                                         every=every, n1=n1, n2=3000 - n1, **kw)
         run(phase="full", result="full.dump")
         run(phase="first", result="first.dump")
         run(phase="second", result="second.dump")
@@ -144,17 +152,25 @@ def check_lockin():
         _, first = dc.read_dump(tmp + "/first.dump")
         _, second = dc.read_dump(tmp + "/second.dump")
         _, np2 = dc.read_dump(tmp + "/np2.dump")
-    restart = dc.scaled_diff(second, full)
-    parallel = dc.scaled_diff(np2, full)
+    # phases compared modulo 2 pi: the wall's phase pi is -pi up to round-off
+    phases = [cols.index("f_lock[2]"), cols.index("f_lock[4]")]
+
+    def unwrapped(a):
+        a = a.copy()
+        a[:, phases] = full[:, phases] + np.angle(np.exp(1j * (a[:, phases] - full[:, phases])))
+        return a
+    restart = dc.scaled_diff(unwrapped(second), full)
+    parallel = dc.scaled_diff(unwrapped(np2), full)
     amp_x = full[:, cols.index("f_lock[1]")]
     phase_x = full[:, cols.index("f_lock[2]")]
     x = full[:, cols.index("x")]
     wall = x < 0.75e-3
     inner = ~wall & (x < x.max() - 0.75e-3)    # the right wall does not move in x
     wall_err = float(np.max(np.abs(amp_x[wall] / (0.5 * 9.81) - 1)))
-    print("lockin: %d atoms; restart max scaled diff %.3g, np2 vs serial %.3g; "
-          "left wall amp_x / 0.5 g - 1 = %.2g, |phase| - pi = %.2g; interior amp_x %.3g..%.3g m/s^2"
-          % (len(full), restart, parallel, wall_err,
+    print("lockin every %d: %d atoms; restart after %d steps max scaled diff %.3g, np2 vs serial "
+          "%.3g; left wall amp_x / 0.5 g - 1 = %.2g, |phase| - pi = %.2g; interior amp_x "
+          "%.3g..%.3g m/s^2"
+          % (every, len(full), n1, restart, parallel, wall_err,
              float(np.max(np.abs(np.abs(phase_x[wall]) - np.pi))),
              amp_x[inner].min(), amp_x[inner].max()))
     assert float(np.abs(first[:, 2:]).max()) > 0, "first half committed no cycle"

@@ -96,6 +96,34 @@ TEST_F(LammpsTest, LockinReturnsAmplitudeAndPhaseOfAnAppliedForce)
   EXPECT_EQ(gather(lmp, find_fix(lmp, "lock")->array_atom, 6), out);
 }
 
+TEST_F(LammpsTest, LockinSampledEveryNStepsFitsTheSameSine)
+{
+  // the force above, sampled every 7 steps (47.6 samples per cycle): the
+  // fit of a signal of the fitted form is exact whatever the sampling; the
+  // samples are the multiples of 7 in the 6 whole cycles (steps 0-1999)
+  run(LATTICE);
+  run("variable w equal 2*PI*100\n"
+      "variable fx atom mass*0.01*id*sin(v_w*time+0.3*id)\n"
+      "variable fy atom mass*(0.02*sin(v_w*time-1)-0.0981)\n"
+      "fix push all addforce v_fx v_fy 0.0\n"
+      "fix nve all nve\n"
+      "fix lock all lockin 100 every 7\n"
+      "run 2000");
+  EXPECT_EQ(evaluate(lmp, "f_lock[1]"), 6.0);
+  EXPECT_EQ(evaluate(lmp, "f_lock[2]"), 286.0);    // steps 0, 7, ..., 1995
+  const auto out = gather(lmp, find_fix(lmp, "lock")->array_atom, 6);
+  ASSERT_EQ(out.size(), 6u * NX * NY);
+  for (int k = 0; k < NX * NY; k++) {
+    const double *r = &out[6 * k];
+    const int id = k + 1;
+    EXPECT_NEAR(r[0], 0.01 * id, 1e-13 * id);
+    EXPECT_NEAR(wrap(r[1] - 0.3 * id), 0.0, 1e-11);
+    EXPECT_NEAR(r[2], 0.02, 1e-13);
+    EXPECT_NEAR(r[3], -1.0, 1e-11);
+    EXPECT_NEAR(r[5], -0.0981, 1e-13);
+  }
+}
+
 TEST_F(LammpsTest, LockinReadsThePrescribedAccelerationOfAWall)
 {
   // wall u = A sin(wt): a = A w^2 sin(wt + pi), from fix gear5's per-atom
