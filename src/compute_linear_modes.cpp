@@ -49,6 +49,10 @@ ComputeLinearModes::ComputeLinearModes(LAMMPS *lmp, int narg, char **arg) :
   nmodes = utils::inumeric(FLERR, arg[3], false, lmp);
   target = utils::numeric(FLERR, arg[4], false, lmp);
   if (nmodes < 1) error->all(FLERR, "Compute linear/modes: N {} must be > 0", arg[3]);
+  // before the per-atom arrays of N modes are allocated
+  if (nmodes + 1 > 2 * atom->natoms)
+    error->all(FLERR, "Compute linear/modes: fewer than N + 1 = {} components ({} atoms, 2 "
+                      "each); use a smaller N", static_cast<bigint>(nmodes) + 1, atom->natoms);
   if (!(target >= 0.0) || !std::isfinite(target))
     error->all(FLERR, "Compute linear/modes: FREQ {} must be a finite frequency >= 0 (Hz)", arg[4]);
   if (domain->dimension != 2)

@@ -42,6 +42,10 @@ ComputeWaveFront::ComputeWaveFront(LAMMPS *lmp, int narg, char **arg) :
 
   double diameter = 0.0;
   for (int iarg = 4; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "diameter") != 0 && strcmp(arg[iarg], "static") != 0 &&
+        strcmp(arg[iarg], "threshold") != 0)
+      error->all(FLERR, "Illegal compute wave/front command: unknown keyword {} (diameter, "
+                        "static or threshold)", arg[iarg]);
     if (iarg + 2 > narg)
       error->all(FLERR, "Illegal compute wave/front command: missing value for {}", arg[iarg]);
     if (strcmp(arg[iarg], "diameter") == 0) {
@@ -59,8 +63,7 @@ ComputeWaveFront::ComputeWaveFront(LAMMPS *lmp, int narg, char **arg) :
       if (threshold <= 0.0)
         error->all(FLERR, "Compute wave/front threshold {} must be > 0 (distance units)",
                    arg[iarg + 1]);
-    } else
-      error->all(FLERR, "Illegal compute wave/front command: unknown keyword {}", arg[iarg]);
+    }
   }
 
   const bigint natoms = group->count(igroup);

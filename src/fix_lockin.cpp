@@ -45,6 +45,10 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
 
   int iarg = 4;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "start") != 0 && strcmp(arg[iarg], "every") != 0 &&
+        strcmp(arg[iarg], "accel") != 0 && strcmp(arg[iarg], "signal") != 0)
+      error->all(FLERR, "Illegal fix lockin command: unknown keyword {} (start, every, accel "
+                        "or signal)", arg[iarg]);
     if (iarg + 2 > narg)
       error->all(FLERR, "Illegal fix lockin command: missing value for {}", arg[iarg]);
     if (strcmp(arg[iarg], "start") == 0) {
@@ -66,8 +70,7 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
       if (!id_signal.empty())
         error->all(FLERR, "Illegal fix lockin command: accel or signal given twice");
       id_signal = v;
-    } else
-      error->all(FLERR, "Illegal fix lockin command: unknown keyword {}", arg[iarg]);
+    }
     iarg += 2;
   }
 
@@ -116,9 +119,11 @@ int FixLockin::setmask()
 void FixLockin::init()
 {
   clock.anchor(update->ntimestep, update->dt);
-  if (nevery * update->dt * freq > 0.5)
+  // three samples per period at least: from two phases a cycle the three
+  // basis functions (cos, sin, 1) cannot be told apart
+  if (nevery * update->dt * freq > 1.0 / 3.0 + 1e-12)
     error->all(FLERR,
-               "Fix lockin: a drive period of {} s is shorter than two samples ({} s apart: "
+               "Fix lockin: a drive period of {} s is shorter than three samples ({} s apart: "
                "every {} timesteps); sample more often",
                1.0 / freq, nevery * update->dt, nevery);
 

@@ -46,12 +46,16 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
     shape = DriveShape::SINE;
     amplitude = utils::numeric(FLERR, arg[5], false, lmp);
     freq = utils::numeric(FLERR, arg[6], false, lmp);
-    if (freq <= 0.0) error->all(FLERR, "Fix wall/drive frequency must be > 0");
+    if (!(freq > 0.0) || !std::isfinite(freq))
+      error->all(FLERR, "Fix wall/drive frequency must be > 0 and finite, not {}", arg[6]);
     omega = 2.0 * M_PI * freq;
     iarg = 7;
   } else {
     error->all(FLERR, "Illegal fix wall/drive command: unknown drive {}", arg[4]);
   }
+
+  if (!std::isfinite(amplitude))
+    error->all(FLERR, "Fix wall/drive amplitude must be finite, not {}", arg[5]);
 
   // the drive's clock: t = 0 when the fix is defined, unless delayed by start
   while (iarg < narg) {
@@ -59,7 +63,8 @@ FixWallDrive::FixWallDrive(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) error->all(FLERR, "Illegal fix wall/drive command: start needs a value");
       start = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       // a drive started before it was defined would jump to its value at -start
-      if (start < 0.0) error->all(FLERR, "Illegal fix wall/drive command: start must be >= 0");
+      if (!(start >= 0.0) || !std::isfinite(start))
+        error->all(FLERR, "Illegal fix wall/drive command: start must be >= 0 and finite");
       iarg += 2;
     } else {
       error->all(FLERR, "Illegal fix wall/drive command: unknown keyword {}", arg[iarg]);
@@ -116,6 +121,12 @@ int FixWallDrive::setmask()
 
 void FixWallDrive::init()
 {
+  // a sine sampled fewer than twice a period is not the sine it says
+  if (shape == DriveShape::SINE && freq * update->dt > 0.5)
+    error->all(FLERR,
+               "Fix wall/drive: a drive period of {:.6g} s is shorter than two timesteps of {} "
+               "s; lower FREQ or the timestep",
+               1.0 / freq, update->dt);
   clock.anchor(update->ntimestep, update->dt);
   gears.clear();
   for (int m = 0; m < modify->nfix; m++)

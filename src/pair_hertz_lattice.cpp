@@ -249,6 +249,10 @@ void PairHertzLattice::allocate()
 void PairHertzLattice::settings(int narg, char **arg)
 {
   for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "tolerance") != 0 && strcmp(arg[iarg], "unbonded") != 0 &&
+        strcmp(arg[iarg], "check") != 0)
+      error->all(FLERR, "Unknown pair_style hertz/lattice keyword: {} (tolerance, unbonded or "
+                        "check)", arg[iarg]);
     if (iarg + 2 > narg)
       error->all(FLERR, "Illegal pair_style hertz/lattice command: missing value for {}",
                  arg[iarg]);
@@ -266,12 +270,13 @@ void PairHertzLattice::settings(int narg, char **arg)
         error->all(FLERR, "Illegal pair_style hertz/lattice unbonded {}: must be warn or error",
                    arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "check") == 0) {
-      check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (check_every < 0)
-        error->all(FLERR, "Illegal pair_style hertz/lattice check {}: must be >= 0",
-                   arg[iarg + 1]);
-    } else
-      error->all(FLERR, "Unknown pair_style hertz/lattice keyword: {}", arg[iarg]);
+      // as a bigint: an int would wrap a large N to a negative one
+      const bigint n = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (n < 0 || n > MAXSMALLINT)
+        error->all(FLERR, "Illegal pair_style hertz/lattice check {}: must be in 0..{} (steps)",
+                   arg[iarg + 1], MAXSMALLINT);
+      check_every = static_cast<int>(n);
+    }
   }
 }
 

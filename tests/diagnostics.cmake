@@ -18,6 +18,7 @@ granwave_error_cases(diagnostics_error diagnostics_bad.lmp
     "front_diameter|diameter must be > 0|cmd=compute f all wave/front c_pe diameter -1"
     "front_static|static maybe: must be yes or no|cmd=compute f all wave/front c_pe static maybe"
     "front_keyword|unknown keyword depth|cmd=compute f all wave/front c_pe depth 1"
+    "front_keyword_last|unknown keyword foo|cmd=compute f all wave/front c_pe foo"
     "front_missing|missing value for diameter|cmd=compute f all wave/front c_pe diameter"
     "front_empty|group nobody is empty|cmd=compute f nobody wave/front c_pe"
     "front_no_compute|compute nope does not exist|cmd=compute f all wave/front c_nope"
@@ -42,9 +43,11 @@ granwave_error_cases(diagnostics_error diagnostics_bad.lmp
     "lockin_twice|accel or signal given twice|cmd=fix l all lockin 100 accel f_nve signal c_pe"
     "lockin_no_compute|compute nope does not exist|cmd=fix l all lockin 100 signal c_nope"
     "lockin_scalar_compute|compute thermo_pe has no per-atom array|cmd=fix l all lockin 100 signal c_thermo_pe"
-    "lockin_period|shorter than two samples .*every 1 timesteps|cmd=fix l all lockin 2e4"
+    "lockin_period|shorter than three samples .*every 1 timesteps|cmd=fix l all lockin 2e4"
+    "lockin_two_samples|shorter than three samples .*every 1 timesteps|cmd=fix l all lockin 16666.6666667"
+    "lockin_keyword_last|unknown keyword foo|cmd=fix l all lockin 100 foo"
     "lockin_every|every 0: must be >= 1|cmd=fix l all lockin 100 every 0"
-    "lockin_every_slow|shorter than two samples .*every 200 timesteps.*sample more often|cmd=fix l all lockin 100 every 200"
+    "lockin_every_slow|shorter than three samples .*every 200 timesteps.*sample more often|cmd=fix l all lockin 100 every 200"
     "lockin_keyword|unknown keyword phase|cmd=fix l all lockin 100 phase 1"
     "contact_args|no arguments expected|cmd=compute c all contact/local 1"
     "lockin_driven|3 of its atoms are driven by fix wall/drive d, and f/m is not their acceleration|pre=fix d three wall/drive x step 1e-7|cmd=fix l all lockin 100"
@@ -69,7 +72,8 @@ granwave_deck_check(linear_modes check_linear_modes.py)
 granwave_error_cases(linear_modes linear_modes.lmp
     "negative_freq|FREQ -5 must be a finite frequency >= 0|freq=-5"
     "infinite_freq|FREQ 1e400 must be a finite frequency >= 0|freq=1e400"
-    "too_few_free|fewer than N [+] 1 = 5 free components. use a smaller N|NX=3")
+    "too_few_free|fewer than N [+] 1 = 5 free components. use a smaller N|NX=3"
+    "huge_n|fewer than N [+] 1 = 100001 components .40 atoms, 2 each.. use a smaller N|nmodes=100000")
 
 # inputs/in.modes as shipped on settled packings: its dumps' columns,
 # M-orthonormal shapes, held components at rest, np 2 = serial.
