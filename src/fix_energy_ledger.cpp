@@ -27,6 +27,7 @@
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -238,8 +239,13 @@ void FixEnergyLedger::sample(bool at_setup)
   values[DISSIPATED_S] = dissipated_s;
   values[RESIDUAL] =
       kinetic + elastic + potential_g - energy0 - work_drive + dissipated_n + dissipated_s;
-  const double scale = kinetic + std::fabs(elastic - elastic0) +
+  // relative to the energy turned over; a packing at rest turns over
+  // less than the round-off of the energies it holds, so not below that
+  const double turnover = kinetic + std::fabs(elastic - elastic0) +
       std::fabs(potential_g - gravity0) + std::fabs(work_drive) + dissipated_n + dissipated_s;
+  const double held = ROUNDOFF * (kinetic + std::fabs(elastic) + std::fabs(potential_g) +
+                                  std::fabs(energy0));
+  const double scale = std::max(turnover, held);
   values[RESIDUAL_REL] = scale > 0.0 ? values[RESIDUAL] / scale : 0.0;
 }
 

@@ -26,6 +26,8 @@ class FixEnergyLedger : public Fix {
   // components of the global vector (0-based here, f_ID[k+1] in a deck)
   enum { KINETIC, ELASTIC, GRAVITY, WORK_DRIVE, DISSIPATED_N, DISSIPATED_S, RESIDUAL,
          RESIDUAL_REL, NVECTOR };
+  // the residual's floor of round-off, relative to the energies held
+  static constexpr double ROUNDOFF = 1e-10;
 
   FixEnergyLedger(class LAMMPS *, int, char **);
   ~FixEnergyLedger() override;

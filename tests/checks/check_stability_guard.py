@@ -6,9 +6,13 @@
   limit (blow-up at 4.5e-6), the run warns with the numbers and completes
   with a bounded residual;
 - no damping over a long run (20000 steps, 10 ms): the energy drift of
-  Gear-5 stays bounded, and is reported.
+  Gear-5 stays bounded, and is reported;
+- a settled packing at rest (in.static, no drive), whose turnover is below
+  the round-off of its energies, does not trip the energy check.
 usage: check_stability_guard.py INPUTS_DIR"""
+import os
 import re
+import shutil
 import sys
 import tempfile
 
@@ -42,4 +46,13 @@ with tempfile.TemporaryDirectory() as tmp:
     drift = last_residual(log)
     print("no damping, 20000 steps at dt 5e-7: residual / turnover %.3g" % drift)
     assert abs(drift) < 1e-5
+
+    # a settled packing at rest (in.static, no drive) turns over less energy
+    # than the round-off of what it holds: the energy check must not trip
+    dc.settle(tmp, inputs, ("in.packing", "in.equilibrate", "in.static"), NX=16, NY=8)
+    shutil.copy(os.path.join(tmp, "static.restart"), os.path.join(tmp, "half.restart"))
+    log = dc.run("stability_guard.lmp", tmp, inputs=inputs, phase="second", drive="none",
+                 nrun=600)
+    print("at rest, 300 steps: residual / turnover %.3g" % last_residual(log))
+    assert not re.search(r"^ERROR", log, re.M) and abs(last_residual(log)) < 1e-3
 print("PASS")
