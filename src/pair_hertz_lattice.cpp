@@ -335,7 +335,17 @@ void PairHertzLattice::init_style()
   MPI_Allreduce(&maxrad_one, &maxrad, 1, MPI_DOUBLE, MPI_MAX, world);
 
   // after read_restart, a fix with this ID and style gets its restart data
-  if (modify->find_fix(FIX_ID) < 0) modify->add_fix(fmt::format("{} all LATTICE_BONDS", FIX_ID));
+  if (modify->find_fix(FIX_ID) < 0) {
+    // this pair's topology deleted by unfix: a new one would be frozen from
+    // the current positions, silently
+    if (fix_bonds)
+      error->all(FLERR,
+                 "Pair hertz/lattice: its topology fix {} was deleted (unfix); the frozen bonds "
+                 "are lost. Do not unfix it (a new pair_style hertz/lattice after clear, or "
+                 "after another pair style, freezes a new topology)",
+                 FIX_ID);
+    modify->add_fix(fmt::format("{} all LATTICE_BONDS", FIX_ID));
+  }
   fix_bonds = dynamic_cast<FixLatticeBonds *>(modify->fix[modify->find_fix(FIX_ID)]);
   if (!fix_bonds) error->all(FLERR, "Fix ID {} is reserved for pair style hertz/lattice", FIX_ID);
   // a redefined pair style (or one after read_restart) keeps the bonds

@@ -39,7 +39,8 @@ granwave_error_cases(pair_hertz_lattice hertz_lattice_bad.lmp
     "atomic|requires atom attributes radius and rmass|atomstyle=atomic|attrs=mass 1 1.3e-6"
     "no_ghost_velocity|use comm_modify vel yes|ghostvel=no"
     "no_atom_map|requires an atom map|atommap=atom_modify sort 0 0"
-    "too_many_partners|more than 12 partners|pairopts=tolerance 1.5")
+    "too_many_partners|more than 12 partners|pairopts=tolerance 1.5"
+    "topology_unfixed|its topology fix HERTZ_LATTICE_BONDS was deleted|after=unfix HERTZ_LATTICE_BONDS")
 
 # the falling sphere of the test lattice touches an unbonded one at step 120
 granwave_error_cases(pair_hertz_lattice_unbonded hertz_lattice_run.lmp
