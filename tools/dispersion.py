@@ -305,13 +305,13 @@ def figure(path, rows, geom):
 def main():
     ap = module_help.parser(__doc__)
     ap.add_argument("dump", metavar="DUMP", help="the dump of inputs/in.dispersion")
-    ap.add_argument("--dt", type=float, default=1e-6, help="the run's time step (s; in.params)")
-    ap.add_argument("--Y", type=float, default=8.2e7, help="Hertz constant (Pa; in.params)")
-    ap.add_argument("--D", type=float, default=1e-3, help="bead diameter (m; in.params)")
-    ap.add_argument("--rho", type=float, default=2500.0, help="bead density (kg/m^3; in.params)")
+    ap.add_argument("--dt", type=module_help.positive, default=1e-6, help="the run's time step (s; in.params)")
+    ap.add_argument("--Y", type=module_help.positive, default=8.2e7, help="Hertz constant (Pa; in.params)")
+    ap.add_argument("--D", type=module_help.positive, default=1e-3, help="bead diameter (m; in.params)")
+    ap.add_argument("--rho", type=module_help.positive, default=2500.0, help="bead density (kg/m^3; in.params)")
     ap.add_argument("--bonds", metavar="FILE", help="a packing between walls (in.dispersion "
                     "-var scene packing): its DUMP.bonds, for the bands' stiffnesses")
-    ap.add_argument("--bands", type=int, default=4, help="with --bonds: bands of rows (default 4)")
+    ap.add_argument("--bands", type=module_help.count, default=4, help="with --bonds: bands of rows (default 4)")
     ap.add_argument("--figure", metavar="PNG", help="spectra and branches against q")
     ap.add_argument("--json", metavar="FILE", help="the measured and analytic frequencies")
     a = ap.parse_args()

@@ -29,6 +29,7 @@ import sys
 
 import numpy as np
 
+import module_help
 from granwave_io import lattice, read_dump, read_timestep
 
 
@@ -65,10 +66,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('prefix', metavar='PREFIX', help='reads PREFIX.<step>.dump')
-    ap.add_argument('--Y', type=float, required=True, help='Hertz constant of the run (Pa)')
+    ap.add_argument('--Y', type=module_help.positive, required=True, help='Hertz constant of the run (Pa)')
     ap.add_argument('--log', metavar='LOG', help="the run's LAMMPS log: the time step")
-    ap.add_argument('--dt', type=float, metavar='DT', help='time step (s), if no log')
-    ap.add_argument('--D', type=float, default=1e-3, metavar='M',
+    ap.add_argument('--dt', type=module_help.positive, metavar='DT', help='time step (s), if no log')
+    ap.add_argument('--D', type=module_help.positive, default=1e-3, metavar='M',
                     help='mean bead diameter, for the row spacing and the crossing distance '
                     '(default 1e-3)')
     ap.add_argument('--quiet', action='store_true', help='no per-frame lines')

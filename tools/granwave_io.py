@@ -26,57 +26,100 @@ class BadInput(ValueError):
     size, NaN, not the file it should be): the message names file and what."""
 
 
+def _lines(path, what):
+    """A file's lines, and a function that turns a parse error into a
+    BadInput naming the file and what it should have been."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+
+    def bad(e):
+        return BadInput("%s: not %s (%s)" % (path, what, e))
+    return lines, bad
+
+
 def read_timestep(path):
     """Time step of the last `timestep` command a LAMMPS log echoes."""
     with open(path) as f:
         values = re.findall(r"^timestep\s+([-+0-9.eE]+)\s*$", f.read(), re.M)
     if not values:
-        raise ValueError("no timestep command in " + path)
+        raise BadInput("%s: no timestep command in the log" % path)
     return float(values[-1])
 
 
+def _snapshot(lines, i):
+    """The snapshot whose ITEM: ATOMS line is lines[i]: step, columns and
+    its atom rows sorted by id (a ValueError or IndexError if it is not
+    whole)."""
+    step, natoms = int(lines[i - 7]), int(lines[i - 5])
+    columns = lines[i].split()[2:]
+    if "id" not in columns:
+        raise ValueError("no id column")
+    rows = lines[i + 1:i + 1 + natoms]
+    if len(rows) != natoms:
+        raise ValueError("%d of its %d atoms' rows" % (len(rows), natoms))
+    data = np.array(" ".join(rows).split(), dtype=float)
+    if data.size != natoms * len(columns):
+        raise ValueError("rows of another length than its %d columns" % len(columns))
+    data = data.reshape(natoms, len(columns))
+    return step, columns, data[np.argsort(data[:, columns.index("id")])]
+
+
 def read_dump(path):
-    """Last snapshot of a text dump as (step, {column: array}), rows sorted by id."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    step = int(lines[start - 7])
-    columns = lines[start].split()[2:]
-    data = np.loadtxt(lines[start + 1:], ndmin=2)
-    data = data[np.argsort(data[:, columns.index("id")])]
+    """Last snapshot of a text dump as (step, {column: array}), rows sorted
+    by id; a BadInput naming the file if it has no whole snapshot."""
+    lines, bad = _lines(path, "a LAMMPS text dump with an id column")
+    heads = [i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
+    try:
+        if not heads:
+            raise ValueError("no snapshot")
+        step, columns, data = _snapshot(lines, heads[-1])
+    except (ValueError, IndexError) as e:
+        raise bad(e)
     return step, {c: data[:, k] for k, c in enumerate(columns)}
 
 
 def read_frames(path):
     """Every snapshot of a text dump of a fixed set of atoms as (steps,
-    {column: array[frame, atom]}), each frame's rows sorted by id."""
-    with open(path) as f:
-        lines = f.read().splitlines()
+    {column: array[frame, atom]}), each frame's rows sorted by id; a
+    BadInput naming the file if a snapshot is not whole or has other atoms
+    or columns than the first."""
+    lines, bad = _lines(path, "a LAMMPS text dump of a fixed set of atoms")
     heads = [i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
-    columns = lines[heads[0]].split()[2:]
-    natoms = int(lines[heads[0] - 5])
-    steps = np.array([int(lines[i - 7]) for i in heads])
-    data = np.empty((len(heads), natoms, len(columns)))
-    for k, i in enumerate(heads):
-        if lines[i].split()[2:] != columns or int(lines[i - 5]) != natoms:
-            raise ValueError("%s: snapshot %d has other atoms or columns" % (path, k))
-        frame = np.array(" ".join(lines[i + 1:i + 1 + natoms]).split(), dtype=float)
-        frame = frame.reshape(natoms, len(columns))
-        data[k] = frame[np.argsort(frame[:, columns.index("id")])]
+    try:
+        if not heads:
+            raise ValueError("no snapshot")
+        frames = [_snapshot(lines, i) for i in heads]
+        columns, shape = frames[0][1], frames[0][2].shape
+        for k, (_, c, data) in enumerate(frames):
+            if c != columns or data.shape != shape:
+                raise ValueError("snapshot %d has other atoms or columns" % k)
+    except (ValueError, IndexError) as e:
+        raise bad(e)
+    steps = np.array([f[0] for f in frames])
+    data = np.stack([f[2] for f in frames])
     return steps, {c: data[:, :, j] for j, c in enumerate(columns)}
 
 
 def read_front(path):
-    """fix ave/time mode vector file: steps and x[frame, row]."""
+    """fix ave/time mode vector file: steps and x[frame, row]; a BadInput
+    naming the file if it is not one, or a frame is cut short."""
+    lines, bad = _lines(path, "a fix ave/time vector file of the front")
+    lines = [line for line in lines if not line.startswith("#")]
     steps, frames = [], []
-    with open(path) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    i = 0
-    while i < len(lines):
-        step, nrows = (int(v) for v in lines[i].split())
-        steps.append(step)
-        frames.append([float(line.split()[1]) for line in lines[i + 1:i + 1 + nrows]])
-        i += 1 + nrows
+    try:
+        i = 0
+        while i < len(lines):
+            step, nrows = (int(v) for v in lines[i].split())
+            rows = lines[i + 1:i + 1 + nrows]
+            if len(rows) != nrows:
+                raise ValueError("frame at step %d has %d of its %d rows" % (step, len(rows), nrows))
+            steps.append(step)
+            frames.append([float(line.split()[1]) for line in rows])
+            i += 1 + nrows
+        if not steps:
+            raise ValueError("no frame")
+    except (ValueError, IndexError) as e:
+        raise bad(e)
     return np.array(steps), np.array(frames)
 
 
@@ -85,8 +128,11 @@ def read_speed(path):
     v, v_error, samples, and passed (True where the front went beyond 80 %
     of the width, so that the fit spans the whole window). A BadInput for a
     table without the passed column (in.pulse before 2026-12-22)."""
-    a = np.loadtxt(path, ndmin=2)
-    if a.shape[1] != 5:
+    try:
+        a = np.loadtxt(path, ndmin=2)
+    except ValueError as e:
+        raise BadInput("%s: not a .speed table of in.pulse (%s)" % (path, e))
+    if a.shape[1] != 5 or not len(a):
         raise BadInput("%s: expected the columns row v v_error samples passed (a .speed of "
                        "in.pulse before 2026-12-22 lacks passed: run the pulse again)" % path)
     return a[:, 0].astype(int), a[:, 1], a[:, 2], a[:, 3].astype(int), a[:, 4] > 0
@@ -144,11 +190,21 @@ def read_maps(path):
 
 
 def read_local(path):
-    """Entries of the last snapshot of a dump local, as a float array."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ENTRIES"))
-    return np.loadtxt(lines[start + 1:], ndmin=2)
+    """Entries of the last snapshot of a dump local, as a float array; a
+    BadInput naming the file if it has none or it is cut short."""
+    lines, bad = _lines(path, "a LAMMPS dump local")
+    heads = [i for i, line in enumerate(lines) if line.startswith("ITEM: ENTRIES")]
+    try:
+        if not heads:
+            raise ValueError("no snapshot")
+        start = heads[-1]
+        n = int(lines[start - 5])
+        rows = lines[start + 1:start + 1 + n]
+        if len(rows) != n:
+            raise ValueError("%d of its %d entries" % (len(rows), n))
+        return np.loadtxt(rows, ndmin=2).reshape(n, len(lines[start].split()) - 2)
+    except (ValueError, IndexError) as e:
+        raise bad(e)
 
 
 def lattice(x, y, nx):

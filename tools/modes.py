@@ -164,12 +164,12 @@ def main():
     ap = module_help.parser(__doc__)
     ap.add_argument("prefix", metavar="PREFIX", help="PREFIX.txt and PREFIX.dump of in.modes")
     ap.add_argument("--drive", metavar="DUMP", help="a drive's lock-in dump (same bead IDs)")
-    ap.add_argument("--peaks", type=int, metavar="NX",
+    ap.add_argument("--peaks", type=module_help.count, metavar="NX",
                     help="with --drive: the drive's peaks (NX beads per row) against the modes")
-    ap.add_argument("--freq", type=float, default=100.0, help="the drive's frequency (Hz)")
-    ap.add_argument("--D", type=float, default=1e-3, help="bead diameter for lengths (m)")
-    ap.add_argument("--rho", type=float, default=2500.0, help="bead density (kg/m^3)")
-    ap.add_argument("--localised", type=int, default=3, metavar="N",
+    ap.add_argument("--freq", type=module_help.positive, default=100.0, help="the drive's frequency (Hz)")
+    ap.add_argument("--D", type=module_help.positive, default=1e-3, help="bead diameter for lengths (m)")
+    ap.add_argument("--rho", type=module_help.positive, default=2500.0, help="bead density (kg/m^3)")
+    ap.add_argument("--localised", type=module_help.count, default=3, metavar="N",
                     help="the N most localised modes in the figure (default 3)")
     ap.add_argument("--figure", metavar="PNG")
     ap.add_argument("--json", metavar="FILE", help="the per-mode table as JSON")

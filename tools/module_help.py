@@ -6,6 +6,7 @@ prints the module's summary and which command uses it, and exits 0; any
 other argument is an error (exit 2). run() is the commands' one way to
 end on a file they cannot read."""
 import argparse
+import math
 import sys
 
 
@@ -17,16 +18,40 @@ def parser(doc):
                                    epilog=doc.split("\n\n", 1)[1])
 
 
+def positive(text):
+    """argparse type of an option that is a finite number > 0 (a length, a
+    time step, a frequency, a modulus)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%s is not a number" % text)
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError("%s must be a finite number > 0" % text)
+    return value
+
+
+def count(text):
+    """argparse type of an option that is a whole number >= 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%s is not a whole number" % text)
+    if value < 1:
+        raise argparse.ArgumentTypeError("%s must be at least 1" % text)
+    return value
+
+
 def run(command):
     """Run a command's main() and return its exit code; a file it cannot
-    read (missing, a directory, unreadable, or not the output it should be:
+    open (missing, a directory, unreadable or unwritable, or not the output
+    it should be:
     granwave_io.BadInput) ends it with one ERROR line naming the file, exit
     1, instead of a traceback."""
     import granwave_io
     try:
         return command()
     except OSError as e:
-        sys.exit("ERROR: cannot read %s: %s" % (e.filename, e.strerror))
+        sys.exit("ERROR: cannot open %s: %s" % (e.filename, e.strerror))
     except granwave_io.BadInput as e:
         sys.exit("ERROR: %s" % e)
 

@@ -190,9 +190,9 @@ def main():
                    % AMPLITUDES)
     r.add_argument("--frontat", type=float, default=0.5, metavar="F",
                    help="the displacement front's threshold in units of the step (default 0.5)")
-    r.add_argument("--tmax", type=float, default=0.0234, help="longest pulse run (s)")
+    r.add_argument("--tmax", type=module_help.positive, default=0.0234, help="longest pulse run (s)")
     r.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp_granwave"))
-    r.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    r.add_argument("--np", type=module_help.count, default=1, help="MPI ranks per run")
     p = sub.add_parser("report", help="b against A over the static overlap from DIRs")
     p.add_argument("dirs", nargs="+", metavar="DIR")
     p.add_argument("--figure", metavar="PNG")

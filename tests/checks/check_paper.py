@@ -134,7 +134,8 @@ def check_maps(out, scratch):
     float32 of every column (the snapshot displacement of the last window
     only); the report redrawn from map files alone gives
     the same verdicts; a map or window dump with a missing column, another
-    packing's size or a NaN stops with an ERROR naming file and column."""
+    packing's size, a NaN or a dump cut short stops with an ERROR naming
+    file and column."""
     sc = pipeline.scenes("test")
     for key in ("mono", "poly"):
         data = rp.drive_data(out, sc, key)
@@ -177,7 +178,9 @@ def check_maps(out, scratch):
               r"drive_mono_16x8_g9.81.dump: no column uy_mean"),
              ("NaN", lambda t: "\n".join(_nan_in(t.split("\n"), "f_locklast[2]")),
               r"drive_mono_16x8_g9.81.dump: column ax_phase is not finite for 1 beads"),
-             ("another size", lambda t: "\n".join(t.split("\n")[:-2]) + "\n",
+             ("cut short", lambda t: "\n".join(t.split("\n")[:-2]) + "\n",
+              r"drive_mono_16x8_g9.81.dump: not a LAMMPS text dump .*127 of its 128 atoms"),
+             ("another size", _one_atom_less,
               r"drive_mono_16x8_g9.81.dump.*not rows of 16")]
     for what, edit, pattern in cases:
         bad = os.path.join(scratch, "bad")
@@ -219,6 +222,14 @@ def _nan_in(lines, column):
     values[col] = "nan"
     lines[head + 1] = " ".join(values)
     return lines
+
+
+def _one_atom_less(text):
+    """A window dump of one atom less: its last row and count."""
+    lines = text.rstrip("\n").split("\n")
+    k = max(i for i, line in enumerate(lines) if line.startswith("ITEM: NUMBER OF ATOMS"))
+    lines[k + 1] = str(int(lines[k + 1]) - 1)
+    return "\n".join(lines[:-1]) + "\n"
 
 
 sys.path.insert(0, tools)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The commands of tools/ on input they cannot use: a missing file, a
-directory, a file that is not a dump, an option out of its range. Each ends
+directory, a file that is not a dump, an empty dump, one cut short, an
+option out of its range (0, negative, nan). Each ends
 with one ERROR line (exit 1) or argparse's usage error (exit 2) that names
 the file or the option, never a traceback.
 usage: check_tools_bad_input.py TOOLS_DIR"""
@@ -14,12 +15,33 @@ with tempfile.TemporaryDirectory() as tmp:
     binary = os.path.join(tmp, "packing.restart")
     open(binary, "wb").write(b"\xdc\x00\xff LAMMPS restart")
     nope = os.path.join(tmp, "nope")
+    empty = os.path.join(tmp, "empty.dump")
+    open(empty, "w").close()
+    # a dump cut short: 4 atoms announced, 2 rows
+    cut = os.path.join(tmp, "cut.dump")
+    open(cut, "w").write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS ff ff pp\n"
+                         "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id x y\n1 0 0\n2 1 0\n")
     cases = [
-        (["dispersion.py", nope + ".dump"], 1, "cannot read %s.dump" % nope),
-        (["dispersion.py", tmp], 1, "cannot read %s: Is a directory" % tmp),
-        (["linear_compare.py", nope + ".dump"], 1, "cannot read %s.dump" % nope),
-        (["modes.py", nope], 1, "cannot read %s.txt" % nope),
-        (["regime.py", "report", nope], 1, "cannot read %s" % nope),
+        (["dispersion.py", nope + ".dump"], 1, "cannot open %s.dump" % nope),
+        (["dispersion.py", tmp], 1, "cannot open %s: Is a directory" % tmp),
+        (["dispersion.py", empty], 1, "%s: not a LAMMPS text dump" % empty),
+        (["dispersion.py", cut], 1, "%s: not a LAMMPS text dump of a fixed set of atoms (2 of its 4" % cut),
+        (["dispersion.py", "--D", "0", cut], 2, "--D: 0 must be a finite number > 0"),
+        (["dispersion.py", "--rho", "0", cut], 2, "--rho: 0 must be a finite number > 0"),
+        (["dispersion.py", "--dt", "nan", cut], 2, "--dt: nan must be a finite number > 0"),
+        (["dispersion.py", "--dt=-1e-6", cut], 2, "--dt: -1e-6 must be a finite number > 0"),
+        (["dispersion.py", "--Y", "0", cut], 2, "--Y: 0 must be a finite number > 0"),
+        (["dispersion.py", "--bands", "0", cut], 2, "--bands: 0 must be at least 1"),
+        (["linear_compare.py", nope + ".dump"], 1, "cannot open %s.dump" % nope),
+        (["linear_compare.py", empty], 1, "%s: not a LAMMPS text dump" % empty),
+        (["modes.py", nope], 1, "cannot open %s.txt" % nope),
+        (["modes.py", "--freq", "0", nope], 2, "--freq: 0 must be a finite number > 0"),
+        (["modes.py", "--D", "0", nope], 2, "--D: 0 must be a finite number > 0"),
+        (["modes.py", "--localised", "0", nope], 2, "--localised: 0 must be at least 1"),
+        (["front.py", "--Y", "0", nope], 2, "--Y: 0 must be a finite number > 0"),
+        (["regime.py", "report", nope], 1, "cannot open %s" % nope),
+        (["regime.py", "run", nope, "--in", nope, "--tmax", "0"], 2,
+         "--tmax: 0 must be a finite number > 0"),
         (["gaps.py", nope], 1, nope),
         (["gaps.py", binary], 1, "%s: not a text dump" % binary),
         (["gaps.py", "--every", "0", binary], 2, "--every and --nx must be at least 1"),
