@@ -89,7 +89,8 @@ granwave_error_cases(dispersion_bad ../../inputs/in.dispersion
     "nx|NX a multiple of 3 .* not NX = 25, NY = 24|NX=25"
     "ny|NY even .* not NX = 24, NY = 5|NY=5"
     "overlap|needs 0 < overlap < D = 1.0e-3, not 0|overlap=0"
-    "scene|scene must be lattice or packing, not box|scene=box")
+    "scene|scene must be lattice or packing, not box|scene=box"
+    "seed_zero|in.dispersion needs whole seed >= 1.*not seed 0,|seed=0")
 # tools/dispersion.py --bonds (a packing between walls, bands of rows) on
 # planted waves (no LAMMPS run).
 add_test(NAME dispersion_packing_tool COMMAND ${PYTHON3}

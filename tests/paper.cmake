@@ -14,20 +14,35 @@ granwave_deck_check(packing_constructions check_packings.py ${PROJECT_SOURCE_DIR
 # Bad construction options of inputs/in.packing: an ERROR line and exit 1.
 granwave_error_cases(packing_bad ../../inputs/in.packing
     "construction|construction must be sites, spaced or deposit, not lattice|construction=lattice"
-    "spacing|spacing must be at least 1|construction=spaced|spacing=0.99")
+    "spacing|spacing must be at least 1|construction=spaced|spacing=0.99"
+    "fraction|needs whole NX >= 1 and NY >= 1 .* not NX 16.5|NX=16.5"
+    "p_one|needs 0 <= P < 1 .* not P 1,|P=1"
+    "not_a_number|Invalid Boolean syntax in if command|P=abc")
+granwave_error_cases(equilibrate_bad ../../inputs/in.equilibrate
+    "dt_zero|in.equilibrate needs dt > 0.*dt 0,|dt=0"
+    "chunk_negative|in.equilibrate needs .*chunk -1,|chunk=-1")
 
 # inputs/in.static: the settled packings' static equilibria (forces below
 # 1e-13 N, at rest to 1e-24 J per bead), serial and np 2; bad input.
 granwave_deck_check(static_equilibrium check_static.py ${PROJECT_SOURCE_DIR}/inputs)
 granwave_error_cases(static_bad ../../inputs/in.static
-    "engine|in.static needs -var engine granwave .pair hertz/lattice., not stock|engine=stock")
+    "engine|in.static needs -var engine granwave .pair hertz/lattice., not stock|engine=stock"
+    "maxiter_negative|in.static needs ftol > 0 .N. and a whole maxiter >= 0.*maxiter -1|maxiter=-1")
 
 # in.pulse's front option; whether its front reached the far wall or it
 # stopped at tmax (the .speed rows' passed flag, the depth fits without
 # them); tools/regime.py (b against the amplitude over the static overlap)
 # on planted sweeps (no LAMMPS run).
 granwave_error_cases(pulse_bad ../../inputs/in.pulse
-    "frontat|in.pulse frontat must be 0 .* not 1.5|frontat=1.5")
+    "frontat|in.pulse frontat must be 0 .* not 1.5|frontat=1.5"
+    "no_step|in.pulse needs A > 0 .*: A 0,|A=0"
+    "step_not_a_number|Invalid Boolean syntax in if command|A=abc"
+    "arrive_zero|in.pulse needs .*0 < arrive <= 1.*arrive 0,|arrive=0"
+    "network|in.pulse network must be yes or no, not maybe|network=maybe")
+granwave_error_cases(drive_deck_bad ../../inputs/in.drive
+    "freq_zero|in.drive needs freq > 0 .*freq 0,|freq=0"
+    "freq_not_a_number|Invalid Boolean syntax in if command|freq=abc"
+    "nchunk_fraction|in.drive needs .*whole nchunk >= 1.*nchunk 2.5,|nchunk=2.5")
 granwave_deck_check(pulse_arrival check_pulse_arrival.py ${PROJECT_SOURCE_DIR}/inputs
                     ${PROJECT_SOURCE_DIR}/tools)
 add_test(NAME regime_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_regime_tool.py
@@ -47,7 +62,8 @@ granwave_error_cases(drive_error drive_bad.lmp
 granwave_deck_check(linear_deck check_linear_deck.py ${PROJECT_SOURCE_DIR}/inputs)
 # in.linear's own checks of its variables (before it reads its restart file)
 granwave_error_cases(linear_bad ../../inputs/in.linear
-    "window_zero|in.linear needs window >= 1 cycle.*window 0,|window=0"
+    "window_zero|in.linear needs a whole window >= 1 cycle.*window 0,|window=0"
+    "window_fraction|in.linear needs a whole window >= 1 cycle.*window 1.5,|window=1.5"
     "accel_zero|in.linear needs .*accel != 0.*accel 0,|accel=0"
     "freq_negative|in.linear needs .*freq > 0.*freq -100,|freq=-100")
 # tools/linear_compare.py (drive against linear response) on planted maps.
