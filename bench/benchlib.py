@@ -1,0 +1,103 @@
+"""What the benches of bench/ share: the launcher and the cached
+equilibrated scene they run on, how they run LAMMPS and read its timers."""
+import hashlib
+import os
+import re
+import shlex
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+INPUTS = os.path.join(ROOT, "inputs")
+SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Output", "Other")
+
+
+def mpirun():
+    """The MPI launcher of the project's tests (GRANWAVE_MPIRUN)."""
+    return shlex.split(os.environ.get("GRANWAVE_MPIRUN",
+                                      "mpirun --allow-run-as-root --oversubscribe"))
+
+
+def sh(cmd, cwd, log):
+    """Run cmd in cwd; on failure print the tail of its log and stop."""
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        text = open(os.path.join(cwd, log)).read() if os.path.exists(os.path.join(cwd, log)) else ""
+        sys.exit("failed (%d): %s\n%s\n%s\n%s" % (proc.returncode, " ".join(cmd),
+                                                  proc.stdout[-1500:], proc.stderr[-1500:],
+                                                  text[-1500:]))
+    return proc
+
+
+def ensure_launcher(lmp):
+    if os.path.exists(lmp):
+        return
+    build = os.path.join(ROOT, "build")
+    print("building %s" % lmp, flush=True)
+    subprocess.run(["cmake", "-S", ROOT, "-B", build], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", build, "-j2", "--target", "lmp_granwave"], check=True,
+                   stdout=subprocess.DEVNULL)
+
+
+def ensure_scene(lmp, work, nx, ny, disperse):
+    """The equilibrated nx x ny packing (inputs/in.packing + in.equilibrate),
+    made once and cached in work under a name that holds the decks' digest."""
+    digest = hashlib.sha1()
+    for deck in ("in.params", "in.packing", "in.equilibrate", "in.engine"):
+        with open(os.path.join(INPUTS, deck), "rb") as f:
+            digest.update(f.read())
+    tag = "" if disperse == "mono" else "_" + disperse
+    scene = os.path.join(work, "scene_%dx%d%s_%s.restart" % (nx, ny, tag, digest.hexdigest()[:10]))
+    if os.path.exists(scene):
+        return scene
+    print("making the %d x %d %s equilibrated scene in %s (once)" % (nx, ny, disperse, work),
+          flush=True)
+    pack = "scene_%dx%d%s.pack" % (nx, ny, tag)
+    common = ["-var", "inputs", INPUTS, "-screen", "none", "-nocite"]
+    sh([lmp, "-in", os.path.join(INPUTS, "in.packing"), "-var", "disperse", disperse, "-var", "NX",
+        str(nx), "-var", "NY", str(ny), "-var", "out", pack, "-log", pack + ".log"] + common, work,
+       pack + ".log")
+    sh([lmp, "-in", os.path.join(INPUTS, "in.equilibrate"), "-var", "in", pack, "-var", "out",
+        scene + ".tmp", "-log", pack + ".eq.log"] + common, work, pack + ".eq.log")
+    os.rename(scene + ".tmp", scene)
+    return scene
+
+
+def runs(text):
+    """Every run of a LAMMPS log, in order: loop time, ranks, steps, atoms and
+    the timer breakdown's averages (s)."""
+    out = []
+    for m in re.finditer(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms",
+                         text):
+        block = text[m.end():]
+        block = block[:block.find("Loop time of")] if "Loop time of" in block else block
+        timers = {}
+        for name in SECTIONS:
+            t = re.search(r"^%s\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|" % name, block, re.M)
+            timers[name] = float(t.group(2)) if t else 0.0
+        out.append({"loop": float(m.group(1)), "np": int(m.group(2)), "steps": int(m.group(3)),
+                    "atoms": int(m.group(4)), "timers": timers})
+    return out
+
+
+def ns(run, seconds):
+    """seconds of a run -> ns per atom-step per core"""
+    return seconds * run["np"] / (run["steps"] * run["atoms"]) * 1e9
+
+
+def timed(cmd, nproc):
+    """cmd under /usr/bin/time -v (and mpirun for nproc > 1)."""
+    cmd = ["/usr/bin/time", "-v"] + cmd
+    return mpirun() + ["-np", str(nproc)] + cmd if nproc > 1 else cmd
+
+
+def cpu_share(stderr):
+    """The smallest CPU share of /usr/bin/time -v's reports (%): below ~95 the
+    cores were shared with other work and times are inflated."""
+    return min(int(c) for c in re.findall(r"Percent of CPU this job got: (\d+)%", stderr))
+
+
+def max_rss(stderr):
+    """The largest resident set of /usr/bin/time -v's reports (MB)."""
+    return max(int(k) for k in re.findall(r"Maximum resident set size \(kbytes\): (\d+)",
+                                          stderr)) / 1024.0
