@@ -329,6 +329,11 @@ def main():
                 json.dump(table, f, indent=1)
         return 0
     geom, rows = measure(steps, frames, a.dt, a.D)
+    # the lattice's bonds are D less an overlap of order 1e-6 D: another D
+    # would give another lattice's branches
+    if geom["a"] < 0.9 * a.D:
+        sys.exit("ERROR: %s: its mean bond length %.6g m is not the bead diameter --D %g m less "
+                 "a small overlap; give the run's D (in.params)" % (a.dump, geom["a"], a.D))
     geom["k"], geom["f"] = contact(a.Y, a.D, geom["a"])
     geom["m"] = a.rho * np.pi / 6 * a.D ** 3
     if geom["k"] <= 0 or not np.isfinite(geom["k"]):

@@ -89,7 +89,11 @@ def main():
     if len(files) < 2:
         sys.exit("ERROR: %d dumps %s.<step>.dump; in.pulse writes them with -var dumpdt"
                  % (len(files), a.prefix))
-    frames = sorted(read_dump(f) for f in files)
+    frames = sorted(((read_dump(f), f) for f in files), key=lambda x: x[0][0])
+    for ((step, _), name), ((step_next, _), name_next) in zip(frames, frames[1:]):
+        if step == step_next:
+            sys.exit("ERROR: %s and %s are dumps of the same step %d" % (name, name_next, step))
+    frames = [frame for frame, _ in frames]
     step0, d0 = frames[0]
     nx = row_length(d0['y'], a.D)
     try:
@@ -127,6 +131,10 @@ def main():
             if not len(hit):   # run ended first: extrapolate from the last frame
                 tx.append(t[-1] + (target - col[-1, r]) * a.D / v[-1])
     print(f"rows {ny}, rows crossed {len(tc)}, extrapolated {len(tx)}")
+    if not tc and not v:
+        sys.exit("ERROR: no row's front crossed 20 %% of the width in the %d dumps (up to t = "
+                 "%.3g ms): dump more often or longer (in.pulse -var dumpdt, -var tmax)"
+                 % (len(t), t[-1] * 1e3))
     tc = np.array(tc + tx)
     if len(tc):
         tm = np.median(tc)
@@ -138,4 +146,4 @@ def main():
 
 
 if __name__ == '__main__':
-    main()
+    sys.exit(module_help.run(main))

@@ -64,3 +64,7 @@ def main(doc, use):
         print("ERROR: no options (%s)" % " ".join(sys.argv[1:]), file=sys.stderr)
         sys.exit(2)
     sys.exit(0)
+
+
+if __name__ == "__main__":
+    main(__doc__, "the commands of tools/ use it for their parser and their ERROR lines")

@@ -176,14 +176,21 @@ class Runner:
         self.root, self.outdir, self.np, self.interval = root, outdir, np_, interval
         self.inputs = os.path.join(root, "inputs")
         self.lmp = lmp or os.path.join(root, "build", "lmp_granwave")
-        if not os.access(self.lmp, os.X_OK):
+        if not (os.path.isfile(self.lmp) and os.access(self.lmp, os.X_OK)):
             sys.exit("ERROR: %s is not an executable; build it (tools/test) or give --lmp PATH"
                      % self.lmp)
+        try:
+            os.makedirs(os.path.join(outdir, "logs"), exist_ok=True)
+        except OSError as e:
+            sys.exit("ERROR: cannot create the output directory %s: %s" % (outdir, e.strerror))
         self.made_path = os.path.join(outdir, "made.json")
-        self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
+        try:
+            self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
+        except ValueError as e:
+            sys.exit("ERROR: %s is not the record of earlier runs (%s); remove it, and its runs "
+                     "are made again" % (self.made_path, e))
         self.lock = threading.Lock()
         self.binary = file_hash(self.lmp)
-        os.makedirs(os.path.join(outdir, "logs"), exist_ok=True)
 
     def made_from(self, task, stamps):
         """What an output of task is made from; stamps: the stamps of its deps."""

@@ -20,6 +20,7 @@ the mean front velocity, and A D over the mean static overlap of the loaded
 inclined bonds (their smallest and largest row means too): the continuum
 law b = 1/6 holds where the pulse is small against the static overlap;
 the paper's flat profile is b near 0."""
+import argparse
 import glob
 import json
 import os
@@ -61,8 +62,7 @@ def run(a):
         log = lammps(a.lmp, a.np, "in.static", a.dir, "static.log", out="static.restart",
                      **{"in": os.path.abspath(getattr(a, "in"))})
         print([line for line in log.splitlines() if line.startswith("static:")][-1])
-    amplitudes = [float(v) for v in a.amplitudes.split(",")]
-    for k, amp in enumerate(amplitudes):
+    for k, amp in enumerate(a.amplitudes):
         for front in FRONTS:
             out = "A%g_%s" % (amp, front)
             extra = dict(network="yes") if k == 0 and front == "energy" else {}
@@ -113,8 +113,12 @@ def sweep(path):
     y_of_id[beads["id"].astype(int)] = beads["y"]
     mean_d, low_d, high_d = overlaps(bonds, y_of_id, D)
     runs = []
-    for speed in glob.glob(os.path.join(path, "A*_*.speed")):
-        m = re.match(r"A([-+.0-9e]+)_(\w+)\.speed$", os.path.basename(speed))
+    for speed in sorted(glob.glob(os.path.join(path, "A*_*.speed"))):
+        m = re.match(r"A([-+.0-9e]+)_(%s)\.speed$" % "|".join(FRONTS), os.path.basename(speed))
+        if not m:
+            print("WARNING: %s is not a run of the sweep (A<amplitude>_<front>.speed): left out"
+                  % speed, file=sys.stderr)
+            continue
         row, v, _, samples, passed = granwave_io.read_speed(speed)
         b, err, mean, missing = depth_exponent(row, v, samples, passed, D, len(row))
         runs.append(dict(A=float(m.group(1)), front=m.group(2),
@@ -180,15 +184,33 @@ def figure(path, result):
     plt.close(fig)
 
 
+def amplitudes(text):
+    """argparse type of --amplitudes: a comma-separated list of step sizes,
+    each a finite number > 0, checked before any run."""
+    try:
+        return [module_help.positive(v) for v in text.split(",")]
+    except argparse.ArgumentTypeError as e:
+        raise argparse.ArgumentTypeError("%s (in %r)" % (e, text))
+
+
+def fraction(text):
+    """argparse type of --frontat: in (0, 1] (0 would be in.pulse's energy
+    front, which the sweep runs anyway)."""
+    value = module_help.positive(text)
+    if value > 1:
+        raise argparse.ArgumentTypeError("%s must be at most 1 (a fraction of the step)" % text)
+    return value
+
+
 def main():
     ap = module_help.parser(__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="the sweep's LAMMPS runs into DIR")
     r.add_argument("dir", metavar="DIR")
     r.add_argument("--in", required=True, metavar="RESTART", help="an equilibrated packing")
-    r.add_argument("--amplitudes", default=AMPLITUDES, help="step sizes in D (default %s)"
-                   % AMPLITUDES)
-    r.add_argument("--frontat", type=float, default=0.5, metavar="F",
+    r.add_argument("--amplitudes", type=amplitudes, default=amplitudes(AMPLITUDES),
+                   help="step sizes in D, each > 0 (default %s)" % AMPLITUDES)
+    r.add_argument("--frontat", type=fraction, default=0.5, metavar="F",
                    help="the displacement front's threshold in units of the step (default 0.5)")
     r.add_argument("--tmax", type=module_help.positive, default=0.0234, help="longest pulse run (s)")
     r.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp_granwave"))

@@ -2,6 +2,7 @@
 runs of tools/pipeline.py in DIR, with the figures of tools/figures.py, and
 DIR/results.json with the same numbers for tests."""
 import json
+import math
 import os
 import re
 
@@ -276,8 +277,9 @@ def drives(out, size, sc, res, maps=False):
 
 
 def _f(x, digits=3):
-    """A number for the report; "-" for a measure that has none (nan)."""
-    return "-" if x != x else "%.*g" % (digits, x)
+    """A number for the report; "-" for a measure that has none (nan or
+    infinite)."""
+    return "-" if not math.isfinite(x) else "%.*g" % (digits, x)
 
 
 def _verdict(rule):
@@ -324,7 +326,9 @@ def drive_rows(res, sc):
         rows.append("| %s | %s | %s |" % (claim, measured, _verdict(rule)))
 
     def dec(d):
-        return "%s D, %s" % (_f(d["decay_length"]), _f(d["far_near"], 2))
+        length = d["decay_length"]
+        return "%s, %s" % ("%s D" % _f(length) if math.isfinite(length) else "no decay",
+                           _f(d["far_near"], 2))
     row("the amplitudes decline with the distance from the driven wall (Fig. 9)",
         "column-mean amplitude, %d columns next to each wall left out: exponential decay "
         "length, far/near quarter: x %s mono, %s poly; y %s mono, %s poly" % (
@@ -581,20 +585,26 @@ def markdown(size, sc, res, figs, timings):
 
 
 def _plain(o):
-    """res without the lines' point sets (line_fit's "points"), which are
-    the maps' business, not the results'."""
+    """res as plain JSON values: without the lines' point sets (line_fit's
+    "points"), which are the maps' business, not the results'; numpy arrays
+    and scalars as lists and numbers; a number that is not finite (a measure
+    that has none: nan; the decay length of a profile that does not decay:
+    inf) as null, which strict JSON readers take."""
     if isinstance(o, dict):
         return {k: _plain(v) for k, v in o.items() if k != "points"}
     if isinstance(o, (list, tuple)):
         return [_plain(v) for v in o]
+    if hasattr(o, "tolist"):
+        return _plain(o.tolist())
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
     return o
 
 
 def write_json(path, res):
-    """res as JSON; numpy arrays as lists, numpy scalars as floats."""
+    """res as strict JSON (_plain)."""
     with open(path, "w") as f:
-        json.dump(_plain(res), f, indent=1, default=lambda o: o.tolist() if hasattr(o, "tolist")
-                  else float(o))
+        json.dump(_plain(res), f, indent=1, allow_nan=False)
 
 
 def write(out, size, maps=False):

@@ -54,6 +54,12 @@ with tempfile.TemporaryDirectory() as tmp:
                              capture_output=True, text=True, check=True).stdout
         print("np %d:\n%s" % (np_, "\n".join(out.splitlines()[-3:])))
         results[np_] = json.load(open(os.path.join(tmp, "d.json")))
+    # another bead diameter than the run's: an ERROR, not another lattice's branches
+    bad = subprocess.run([sys.executable, os.path.join(tools, "dispersion.py"),
+                          os.path.join(tmp, "dispersion1.dump"), "--D", "1"],
+                         capture_output=True, text=True)
+    assert bad.returncode == 1 and "is not the bead diameter --D 1 m" in bad.stderr, bad.stderr
+    print("--D 1 on a 1 mm lattice:", bad.stderr.strip()[:100])
 r = results[1]
 s, geom = r["summary"], r["geometry"]
 assert len(r["branches"]) == 36

@@ -62,7 +62,13 @@ def run_paper(out, np_):
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     print(proc.stdout.splitlines()[0])
-    return json.load(open(os.path.join(out, "results.json"))), proc.stdout
+    # strict JSON: no NaN or Infinity (a measure without a value is null)
+    return json.load(open(os.path.join(out, "results.json")),
+                     parse_constant=_not_json), proc.stdout
+
+
+def _not_json(constant):
+    raise AssertionError("results.json holds %s, which strict JSON readers refuse" % constant)
 
 
 def check_records(out):

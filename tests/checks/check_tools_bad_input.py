@@ -21,7 +21,30 @@ with tempfile.TemporaryDirectory() as tmp:
     cut = os.path.join(tmp, "cut.dump")
     open(cut, "w").write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS ff ff pp\n"
                          "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id x y\n1 0 0\n2 1 0\n")
+    afile = os.path.join(tmp, "afile")
+    open(afile, "w").write("a file\n")
+    stub = os.path.join(tmp, "failing_lmp")
+    open(stub, "w").write("#!/bin/sh\necho 'ERROR: a failing LAMMPS'\nexit 1\n")
+    os.chmod(stub, 0o755)
+    corrupt = os.path.join(tmp, "corrupt")
+    os.makedirs(corrupt)
+    open(os.path.join(corrupt, "made.json"), "w").write("{bad")
     cases = [
+        (["paper", "test", "--interval", "0"], 2, "--interval: 0 must be a finite number > 0"),
+        (["paper", "test", "--out", afile], 1, "cannot create the output directory %s" % afile),
+        (["paper", "test", "--lmp", tmp], 1, "%s is not an executable" % tmp),
+        (["paper", "test", "--out", corrupt, "--lmp", stub], 1,
+         "made.json is not the record of earlier runs"),
+        (["paper", "test", "--out", os.path.join(tmp, "fails"), "--lmp", stub], 1,
+         "_16x8_g9.81 failed (exit 1), see"),
+        (["packings", "--np", "0"], 2, "--np: 0 must be at least 1"),
+        (["packings", "--duration", "0.01"], 2, "--duration: at least 0.02 s"),
+        (["regime.py", "run", nope, "--in", nope, "--frontat", "0"], 2,
+         "--frontat: 0 must be a finite number > 0"),
+        (["regime.py", "run", nope, "--in", nope, "--amplitudes", "0.01,abc"], 2,
+         "abc is not a number (in '0.01,abc')"),
+        (["front.py", "--Y", "8.2e7", "--dt", "1e-6", os.path.join(tmp, "cut")], 1,
+         "ERROR: 0 dumps"),
         (["dispersion.py", nope + ".dump"], 1, "cannot open %s.dump" % nope),
         (["dispersion.py", tmp], 1, "cannot open %s: Is a directory" % tmp),
         (["dispersion.py", empty], 1, "%s: not a LAMMPS text dump" % empty),
