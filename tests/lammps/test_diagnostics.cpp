@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
 using LAMMPS_NS::Compute;
 using LAMMPS_NS::Fix;
@@ -59,27 +61,20 @@ double wrap(double phase)
   return std::atan2(std::sin(phase), std::cos(phase));
 }
 
-}    // namespace
+// a_x = 0.01 id sin(wt + 0.3 id), a_y = 0.02 sin(wt - 1) - 0.0981 at
+// 100 Hz (small: the atoms stay in the box)
+const char *const PLANTED_FORCE = "variable w equal 2*PI*100\n"
+                                  "variable fx atom mass*0.01*id*sin(v_w*time+0.3*id)\n"
+                                  "variable fy atom mass*(0.02*sin(v_w*time-1)-0.0981)\n"
+                                  "fix push all addforce v_fx v_fy 0.0\n"
+                                  "fix nve all nve\n";
 
-TEST_F(LammpsTest, LockinReturnsAmplitudeAndPhaseOfAnAppliedForce)
+// the lock-in of PLANTED_FORCE, per atom: amplitudes and means within
+// 1e-13 m/s^2, phases within 1e-11 rad
+void expect_planted_force(const std::vector<double> &out)
 {
-  // a_x = 0.01 id sin(wt + 0.3 id), a_y = 0.02 sin(wt - 1) - 0.0981 (small:
-  // the atoms stay in the box); 333.3 steps per cycle (not a whole number),
-  // 6 whole cycles
-  run(LATTICE);
-  run("variable w equal 2*PI*100\n"
-      "variable fx atom mass*0.01*id*sin(v_w*time+0.3*id)\n"
-      "variable fy atom mass*(0.02*sin(v_w*time-1)-0.0981)\n"
-      "fix push all addforce v_fx v_fy 0.0\n"
-      "fix nve all nve\n"
-      "fix lock all lockin 100\n"
-      "run 2000");
-  EXPECT_EQ(evaluate(lmp, "f_lock[1]"), 6.0);
-  EXPECT_EQ(evaluate(lmp, "f_lock[2]"), 2000.0);
-  const auto out = gather(lmp, find_fix(lmp, "lock")->array_atom, 6);
-  const int natoms = static_cast<int>(out.size() / 6);
-  ASSERT_EQ(natoms, NX * NY);
-  for (int k = 0; k < natoms; k++) {
+  ASSERT_EQ(out.size(), 6u * NX * NY);
+  for (int k = 0; k < NX * NY; k++) {
     const double *r = &out[6 * k];
     const int id = k + 1;
     EXPECT_NEAR(r[0], 0.01 * id, 1e-13 * id);
@@ -89,6 +84,19 @@ TEST_F(LammpsTest, LockinReturnsAmplitudeAndPhaseOfAnAppliedForce)
     EXPECT_NEAR(r[4], 0.0, 1e-13 * id);
     EXPECT_NEAR(r[5], -0.0981, 1e-13);
   }
+}
+
+}    // namespace
+
+TEST_F(LammpsTest, LockinReturnsAmplitudeAndPhaseOfAnAppliedForce)
+{
+  // 333.3 steps per cycle (not a whole number), 6 whole cycles
+  run(LATTICE);
+  run(std::string(PLANTED_FORCE) + "fix lock all lockin 100\nrun 2000");
+  EXPECT_EQ(evaluate(lmp, "f_lock[1]"), 6.0);
+  EXPECT_EQ(evaluate(lmp, "f_lock[2]"), 2000.0);
+  const auto out = gather(lmp, find_fix(lmp, "lock")->array_atom, 6);
+  expect_planted_force(out);
 
   // half a cycle more: only whole cycles count, the output does not change
   run("run 150");
@@ -98,30 +106,14 @@ TEST_F(LammpsTest, LockinReturnsAmplitudeAndPhaseOfAnAppliedForce)
 
 TEST_F(LammpsTest, LockinSampledEveryNStepsFitsTheSameSine)
 {
-  // the force above, sampled every 7 steps (47.6 samples per cycle): the
-  // fit of a signal of the fitted form is exact whatever the sampling; the
-  // samples are the multiples of 7 in the 6 whole cycles (steps 0-1999)
+  // sampled every 7 steps (47.6 samples per cycle): the fit of a signal of
+  // the fitted form is exact whatever the sampling; the samples are the
+  // multiples of 7 in the 6 whole cycles (steps 0-1999)
   run(LATTICE);
-  run("variable w equal 2*PI*100\n"
-      "variable fx atom mass*0.01*id*sin(v_w*time+0.3*id)\n"
-      "variable fy atom mass*(0.02*sin(v_w*time-1)-0.0981)\n"
-      "fix push all addforce v_fx v_fy 0.0\n"
-      "fix nve all nve\n"
-      "fix lock all lockin 100 every 7\n"
-      "run 2000");
+  run(std::string(PLANTED_FORCE) + "fix lock all lockin 100 every 7\nrun 2000");
   EXPECT_EQ(evaluate(lmp, "f_lock[1]"), 6.0);
   EXPECT_EQ(evaluate(lmp, "f_lock[2]"), 286.0);    // steps 0, 7, ..., 1995
-  const auto out = gather(lmp, find_fix(lmp, "lock")->array_atom, 6);
-  ASSERT_EQ(out.size(), 6u * NX * NY);
-  for (int k = 0; k < NX * NY; k++) {
-    const double *r = &out[6 * k];
-    const int id = k + 1;
-    EXPECT_NEAR(r[0], 0.01 * id, 1e-13 * id);
-    EXPECT_NEAR(wrap(r[1] - 0.3 * id), 0.0, 1e-11);
-    EXPECT_NEAR(r[2], 0.02, 1e-13);
-    EXPECT_NEAR(r[3], -1.0, 1e-11);
-    EXPECT_NEAR(r[5], -0.0981, 1e-13);
-  }
+  expect_planted_force(gather(lmp, find_fix(lmp, "lock")->array_atom, 6));
 }
 
 TEST_F(LammpsTest, LockinReadsThePrescribedAccelerationOfAWall)
