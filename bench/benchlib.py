@@ -39,14 +39,16 @@ def ensure_launcher(lmp):
                    stdout=subprocess.DEVNULL)
 
 
-def ensure_scene(lmp, work, nx, ny, disperse):
-    """The equilibrated nx x ny packing (inputs/in.packing + in.equilibrate),
-    made once and cached in work under a name that holds the decks' digest."""
+def ensure_scene(lmp, work, nx, ny, disperse, engine="stock"):
+    """The equilibrated nx x ny packing (inputs/in.packing + in.equilibrate
+    with ENGINE), made once and cached in work under a name that holds the
+    decks' digest."""
     digest = hashlib.sha1()
     for deck in ("in.params", "in.packing", "in.equilibrate", "in.engine"):
         with open(os.path.join(INPUTS, deck), "rb") as f:
             digest.update(f.read())
-    tag = "" if disperse == "mono" else "_" + disperse
+    tag = ("" if disperse == "mono" else "_" + disperse) + ("" if engine == "stock" else
+                                                             "_" + engine)
     scene = os.path.join(work, "scene_%dx%d%s_%s.restart" % (nx, ny, tag, digest.hexdigest()[:10]))
     if os.path.exists(scene):
         return scene
@@ -58,7 +60,8 @@ def ensure_scene(lmp, work, nx, ny, disperse):
         str(nx), "-var", "NY", str(ny), "-var", "out", pack, "-log", pack + ".log"] + common, work,
        pack + ".log")
     sh([lmp, "-in", os.path.join(INPUTS, "in.equilibrate"), "-var", "in", pack, "-var", "out",
-        scene + ".tmp", "-log", pack + ".eq.log"] + common, work, pack + ".eq.log")
+        scene + ".tmp", "-var", "engine", engine, "-log", pack + ".eq.log"] + common, work,
+       pack + ".eq.log")
     os.rename(scene + ".tmp", scene)
     return scene
 
