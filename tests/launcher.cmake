@@ -57,3 +57,8 @@ endif()
 
 # examples/: every deck runs as it is and gives its log excerpt, serial and np 2.
 granwave_deck_check(examples_as_shipped check_examples.py ${GRANWAVE_LMP} ${PROJECT_SOURCE_DIR}/examples)
+
+# tools/build-lammps takes its deb-src mirror from apt's configuration.
+add_test(NAME build_lammps_mirror
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_build_lammps_mirror.sh
+                 ${PROJECT_SOURCE_DIR}/tools)
