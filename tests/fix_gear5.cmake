@@ -41,7 +41,9 @@ set_tests_properties(fix_gear5_gravity_unused PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME fix_gear5_gravity_used
          COMMAND ${GRANWAVE_LMP} -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/gear5_bad.lmp -log none
                  -var args "gravity grav")
-set_tests_properties(fix_gear5_gravity_used PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING: Fix gear5|ERROR")
+# ... and the weight acted: one step of g = 1 from rest, dt = 0.005 (lj)
+set_tests_properties(fix_gear5_gravity_used PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING: Fix gear5|ERROR"
+                     PASS_REGULAR_EXPRESSION "after one step: vy of the bottom atom -0.005\n")
 # restarts of earlier per-atom layouts: an error, not garbage
 granwave_error_cases(fix_gear5 gear5_old_restart.lmp
     "old_layout_restart_2d|restart record of 14 values is not the 2d layout|dim=2"
