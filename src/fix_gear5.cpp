@@ -9,6 +9,7 @@
 
 #include "fix_gear5.h"
 
+#include "fix_lookup.h"
 #include "gear5_atoms.h"
 #include "simd.h"
 
@@ -176,10 +177,8 @@ void FixGear5::check_gravity()
                  "gravity twice; define it with the keyword disable",
                  id_gravity, id_gravity);
     bool used = false;
-    for (int k = 0; k < modify->nfix && !used; k++) {
-      auto gear5 = dynamic_cast<FixGear5 *>(modify->fix[k]);
-      used = gear5 && gear5->gravity == fix;
-    }
+    for (const FixGear5 *gear5 : granwave::fixes_of<FixGear5>(modify))
+      used = used || gear5->gravity == fix;
     int dim;
     const auto g = static_cast<const double *>(fix->extract("gvec", dim));
     const bool field = g && (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0);

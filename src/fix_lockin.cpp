@@ -20,6 +20,9 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "fix_gear5.h"
+#include "fix_lookup.h"
+#include "fix_wall_drive.h"
 #include "group_overlap.h"
 #include "memory.h"
 #include "modify.h"
@@ -163,9 +166,7 @@ void FixLockin::init()
 
 Fix *FixLockin::default_accel()
 {
-  std::vector<Fix *> gears;
-  for (int m = 0; m < modify->nfix; m++)
-    if (strcmp(modify->fix[m]->style, "gear5") == 0) gears.push_back(modify->fix[m]);
+  const std::vector<FixGear5 *> gears = granwave::fixes_of<FixGear5>(modify);
   if (gears.size() > 1)
     error->all(FLERR,
                "Fix lockin {}: {} fixes gear5 integrate; name the one that integrates its atoms "
@@ -178,9 +179,7 @@ Fix *FixLockin::default_accel()
     id_accel_logged = gears[0]->id;
     return gears[0];
   }
-  for (int m = 0; m < modify->nfix; m++) {
-    const Fix *drive = modify->fix[m];
-    if (strcmp(drive->style, "wall/drive") != 0) continue;
+  for (const FixWallDrive *drive : granwave::fixes_of<FixWallDrive>(modify)) {
     const bigint nall = granwave::group_overlap(lmp, groupbit, drive->groupbit);
     if (nall > 0)
       error->all(FLERR,

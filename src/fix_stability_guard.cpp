@@ -15,6 +15,7 @@
 
 #include "fix_energy_ledger.h"
 #include "fix_gear5.h"
+#include "fix_lookup.h"
 #include "pair_hertz_lattice.h"
 
 #include "atom.h"
@@ -140,11 +141,10 @@ void FixStabilityGuard::init()
 
   integrator = "velocity Verlet";
   limits = granwave::VERLET_LIMITS;
-  for (int m = 0; m < modify->nfix; m++)
-    if (dynamic_cast<FixGear5 *>(modify->fix[m])) {
-      integrator = "gear5";
-      limits = granwave::GEAR5_LIMITS;
-    }
+  if (!granwave::fixes_of<FixGear5>(modify).empty()) {
+    integrator = "gear5";
+    limits = granwave::GEAR5_LIMITS;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -4,6 +4,8 @@
 
 #include "fix_wall_drive.h"
 
+#include "fix_lookup.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -128,10 +130,7 @@ void FixWallDrive::init()
                "s; lower FREQ or the timestep",
                1.0 / freq, update->dt);
   clock.anchor(update->ntimestep, update->dt);
-  gears.clear();
-  for (int m = 0; m < modify->nfix; m++)
-    if (auto gear = dynamic_cast<granwave::PrescribedMotion *>(modify->fix[m]))
-      gears.push_back(gear);
+  gears = granwave::fixes_of<granwave::PrescribedMotion>(modify);
 }
 
 void FixWallDrive::reset_dt()

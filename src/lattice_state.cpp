@@ -6,6 +6,7 @@
 
 #include "fix_gear5.h"
 #include "fix_lattice_bonds.h"
+#include "fix_lookup.h"
 #include "fix_wall_drive.h"
 #include "pair_hertz_lattice.h"
 
@@ -52,13 +53,8 @@ granwave::LatticeState granwave::gather_lattice_state(LAMMPS *lmp, PairHertzLatt
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  std::vector<const FixGear5 *> gears;
-  std::vector<const FixWallDrive *> drives;
-  for (int m = 0; m < lmp->modify->nfix; m++) {
-    if (auto gear = dynamic_cast<const FixGear5 *>(lmp->modify->fix[m])) gears.push_back(gear);
-    if (auto other = dynamic_cast<const FixWallDrive *>(lmp->modify->fix[m]))
-      drives.push_back(other);
-  }
+  const std::vector<FixGear5 *> gears = granwave::fixes_of<FixGear5>(lmp->modify);
+  const std::vector<FixWallDrive *> drives = granwave::fixes_of<FixWallDrive>(lmp->modify);
 
   std::vector<double> atoms;
   atoms.reserve(static_cast<size_t>(ATOM_VALUES) * nlocal);
