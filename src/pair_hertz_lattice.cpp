@@ -469,15 +469,3 @@ double PairHertzLattice::memory_usage()
          static_cast<double>(bond_coeffs.capacity()) * sizeof(granwave::BondConstants);
 }
 
-/* ----------------------------------------------------------------------
-   per type pair coefficients Y, gamma_n, gamma_s (for compute contact/local)
-------------------------------------------------------------------------- */
-
-void *PairHertzLattice::extract(const char *str, int &dim)
-{
-  dim = 2;
-  if (strcmp(str, "Y") == 0) return (void *) Y;
-  if (strcmp(str, "gamma_n") == 0) return (void *) gamma_n;
-  if (strcmp(str, "gamma_s") == 0) return (void *) gamma_s;
-  return nullptr;
-}

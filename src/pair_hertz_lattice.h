@@ -40,7 +40,6 @@ class PairHertzLattice : public Pair {
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
-  void *extract(const char *, int &) override;
 
   // the constants of the bond between local atoms i and j (hertz_kernel.h)
   granwave::BondLaw bond_law(int i, int j) const
