@@ -17,7 +17,6 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -55,8 +54,6 @@ ComputeLinearModes::ComputeLinearModes(LAMMPS *lmp, int narg, char **arg) :
                       "each); use a smaller N", static_cast<bigint>(nmodes) + 1, atom->natoms);
   if (!(target >= 0.0) || !std::isfinite(target))
     error->all(FLERR, "Compute linear/modes: FREQ {} must be a finite frequency >= 0 (Hz)", arg[4]);
-  if (domain->dimension != 2)
-    error->all(FLERR, "Compute linear/modes supports 2d only (dimension 3 is not done yet)");
   array_flag = 1;
   size_array_rows = nmodes;
   size_array_cols = 2;

@@ -16,7 +16,6 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -37,8 +36,6 @@ ComputeLinearResponse::ComputeLinearResponse(LAMMPS *lmp, int narg, char **arg) 
     error->all(FLERR, "Illegal compute linear/response command: expected the ID of a fix "
                       "wall/drive");
   id_drive = arg[3];
-  if (domain->dimension != 2)
-    error->all(FLERR, "Compute linear/response supports 2d only (dimension 3 is not done yet)");
   peratom_flag = 1;
   size_peratom_cols = NCOL;
 }

@@ -11,6 +11,7 @@
 #include "pair_hertz_lattice.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "lammps.h"
 #include "modify.h"
@@ -46,6 +47,9 @@ std::vector<double> gather(const std::vector<double> &mine, MPI_Comm world)
 granwave::LatticeState granwave::gather_lattice_state(LAMMPS *lmp, PairHertzLattice *pair,
                                                       const FixWallDrive *drive, const char *who)
 {
+  // the linear problem is of x and y (component 2 i + d): 2d only
+  if (lmp->domain->dimension != 2)
+    lmp->error->all(FLERR, "{} supports 2d only (dimension 3 is not done yet)", who);
   if (!pair->topology() || !pair->topology()->built)
     lmp->error->all(FLERR, "{}: the bond topology is frozen at the first run; use run 0 before "
                            "the first output", who);

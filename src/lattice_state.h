@@ -35,7 +35,8 @@ struct LatticeState {
 // Collective; filled on proc 0 only (empty elsewhere). The components that
 // `drive` moves are prescribed with its amplitude; those of any other fix
 // wall/drive (all of them if drive is null, as for modes) are held. An
-// ERROR naming `who` (the calling style) before the topology is frozen.
+// ERROR naming `who` (the calling style) in 3d or before the topology is
+// frozen.
 LatticeState gather_lattice_state(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairHertzLattice *pair,
                                   const LAMMPS_NS::FixWallDrive *drive, const char *who);
 

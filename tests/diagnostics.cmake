@@ -75,6 +75,11 @@ granwave_error_cases(linear_modes linear_modes.lmp
     "too_few_free|fewer than N [+] 1 = 5 free components. use a smaller N|NX=3"
     "huge_n|fewer than N [+] 1 = 100001 components .40 atoms, 2 each.. use a smaller N|nmodes=100000")
 
+# both linear computes in 3d: an ERROR at their first output (the gather).
+granwave_error_cases(linear_3d linear_3d.lmp
+    "modes|Compute linear/modes supports 2d only|compute=linear/modes 2 0"
+    "response|Compute linear/response supports 2d only|compute=linear/response drive")
+
 # inputs/in.modes as shipped on settled packings: its dumps' columns,
 # M-orthonormal shapes, held components at rest, np 2 = serial.
 granwave_deck_check(modes_deck check_modes_deck.py ${PROJECT_SOURCE_DIR}/inputs
