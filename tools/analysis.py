@@ -8,7 +8,7 @@ the height of the beads resting on it (the pressure grows linearly in h).
 """
 import numpy as np
 
-ROW = np.sqrt(3) / 2      # row spacing in units of D
+from granwave_io import ROW  # noqa: F401  (the row spacing in D; analysis.ROW for the tools)
 
 
 def depth(nrows, D):

@@ -47,7 +47,7 @@ import analysis     # noqa: E402
 import granwave_io  # noqa: E402
 import module_help  # noqa: E402
 
-BONDS = np.array([[1.0, 0.0], [0.5, np.sqrt(3) / 2], [-0.5, np.sqrt(3) / 2]])
+BONDS = np.array([[1.0, 0.0], [0.5, granwave_io.ROW], [-0.5, granwave_io.ROW]])
 
 
 def branches(q, a, k, f, m):
@@ -119,7 +119,7 @@ def measure(steps, frames, dt, D):
     idx = granwave_io.lattice(x0, y0, nx)
     ny = idx.shape[0]
     a = float(np.mean(np.diff(x0[idx], axis=1)))
-    lx, ly = nx * a, ny * a * np.sqrt(3) / 2
+    lx, ly = nx * a, ny * a * granwave_io.ROW
     sample = sample_spacing(steps, dt)
     out = []
     for direction, length, count, unit in (("x", lx, nx, np.array([1.0, 0.0])),
@@ -160,7 +160,7 @@ def measure_packing(steps, frames, dt, D, bonds, nbands):
     sin(q (x - x_wall)), x for longitudinal, y for transverse."""
     x0, y0 = frames["x"][0], frames["y"][0]
     ux, uy = frames["c_disp[1]"], frames["c_disp[2]"]
-    row = np.round((y0 - y0.min()) / (np.sqrt(3) / 2 * D)).astype(int)
+    row = np.round((y0 - y0.min()) / (granwave_io.ROW * D)).astype(int)
     nrows = row.max() + 1
     band = np.minimum(row * nbands // nrows, nbands - 1)
     band_of_id = np.full(int(frames["id"][0].max()) + 1, -1)
@@ -174,8 +174,8 @@ def measure_packing(steps, frames, dt, D, bonds, nbands):
         sel = band == b
         rows_b = np.unique(row[sel])
         geom = dict(band=b, rows=(int(rows_b.min()), int(rows_b.max())),
-                    depth=((nrows - 1 - rows_b.max()) * np.sqrt(3) / 2 * D,
-                           (nrows - 1 - rows_b.min()) * np.sqrt(3) / 2 * D),
+                    depth=((nrows - 1 - rows_b.max()) * granwave_io.ROW * D,
+                           (nrows - 1 - rows_b.min()) * granwave_io.ROW * D),
                     k=stiff[b][0], f=stiff[b][1], spectra=[])
         for n in range(1, ncols):
             q = n * np.pi / length

@@ -13,12 +13,11 @@ import re
 
 import numpy as np
 
-from granwave_io import BadInput, lattice
+from granwave_io import ROW, BadInput, lattice
 
 LOCKIN = ("ax_amp", "ax_phase", "ay_amp", "ay_phase", "ax_mean", "ay_mean")
 # in.drive's lock-in of the displacement (fix disp*): its window means
 DISPLACEMENT = ("ux_amp", "ux_phase", "uy_amp", "uy_phase", "ux_mean", "uy_mean")
-ROW = np.sqrt(3) / 2  # row spacing of the triangular lattice, in D
 
 PEAK = 3.0            # a peak bead: amplitude above PEAK times the local trend
 TREND_HALF = 6        # the local trend: median over (2 TREND_HALF + 1)^2 beads

@@ -34,7 +34,7 @@ def network(out, panels, window):
         i, j, f = bonds[:, 0].astype(int), bonds[:, 1].astype(int), bonds[:, 3]
         x0, y0 = xi[i].min(), yi[i].min()
         sel = ((xi[i] - x0 < window[0] * 1e-3)
-               & (yi[i] - y0 < window[1] * np.sqrt(3) / 2 * 1e-3) & (f > 0))
+               & (yi[i] - y0 < window[1] * analysis.ROW * 1e-3) & (f > 0))
         seg = np.stack([np.stack([xi[i], yi[i]], 1), np.stack([xi[j], yi[j]], 1)], 1)[sel] * MM
         fmax = f[sel].max()
         width = 2.5 * f[sel] / fmax
@@ -42,7 +42,7 @@ def network(out, panels, window):
         hor = ((bonds[:, 4] < 30) | (bonds[:, 4] > 150))[sel]
         ax.add_collection(LineCollection(seg[hor], linewidths=width[hor], colors="tab:red"))
         ax.set_xlim(x0 * MM - 0.5, x0 * MM + window[0] + 0.5)
-        ax.set_ylim(y0 * MM - 0.5, y0 * MM + window[1] * np.sqrt(3) / 2 + 0.5)
+        ax.set_ylim(y0 * MM - 0.5, y0 * MM + window[1] * analysis.ROW + 0.5)
         ax.set_aspect("equal")
         ax.set_title("%s: bonds carrying force (red: horizontal), width ~ force\n"
                      "(%d x %d beads from the lower-left corner; largest force %.3g N)"

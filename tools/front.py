@@ -30,7 +30,7 @@ import sys
 import numpy as np
 
 import module_help
-from granwave_io import lattice, read_dump, read_timestep
+from granwave_io import ROW, lattice, read_dump, read_timestep
 
 
 def pairs(idx, x):
@@ -59,7 +59,7 @@ def elastic(d, pr, Y):
 
 def row_length(y, D):
     """Beads in the lowest row: those within a quarter row spacing of the lowest y."""
-    return int(np.count_nonzero(y < y.min() + 0.25 * np.sqrt(3) / 2 * D))
+    return int(np.count_nonzero(y < y.min() + 0.25 * ROW * D))
 
 
 def main():

@@ -207,6 +207,11 @@ def read_local(path):
         raise bad(e)
 
 
+# the triangular lattice's row spacing in units of its bead diameter D (the
+# one place it is written)
+ROW = np.sqrt(3) / 2
+
+
 def lattice(x, y, nx):
     """idx[row, column] of a packing of rows of nx beads (row 0 lowest); a
     ValueError if the beads are not rows of nx (another box's nx)."""
