@@ -11,6 +11,25 @@ import numpy as np
 from granwave_io import ROW  # noqa: F401  (the row spacing in D; analysis.ROW for the tools)
 
 
+# The Hertz contact of the pair (src/hertz_kernel.h): with g = Y sqrt(R_eff),
+# R_eff = R_i R_j / (R_i + R_j), a bond of overlap d > 0 carries the force
+# g d^1.5, has the tangent stiffness 1.5 g sqrt(d) and stores 0.4 g d^2.5.
+def hertz_g(Y, ri, rj):
+    return Y * np.sqrt(ri * rj / (ri + rj))
+
+
+def hertz_force(g, d):
+    return g * d ** 1.5
+
+
+def hertz_stiffness(g, d):
+    return 1.5 * g * np.sqrt(d)
+
+
+def hertz_energy(g, d):
+    return 0.4 * g * d ** 2.5
+
+
 def depth(nrows, D):
     return (nrows - 1 - np.arange(nrows)) * ROW * D
 

@@ -66,9 +66,8 @@ def branches(q, a, k, f, m):
 
 def contact(Y, D, a):
     """(k, f) of a bond between two beads of diameter D at distance a."""
-    g = Y * np.sqrt(D / 4)
-    d = D - a
-    return 1.5 * g * np.sqrt(d), g * d ** 1.5
+    g, d = analysis.hertz_g(Y, D / 2, D / 2), D - a
+    return analysis.hertz_stiffness(g, d), analysis.hertz_force(g, d)
 
 
 def peak_frequency(signal, dt, pad=8, detrend=False):

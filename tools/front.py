@@ -30,6 +30,7 @@ import sys
 import numpy as np
 
 import module_help
+from analysis import hertz_energy, hertz_g
 from granwave_io import ROW, lattice, read_dump, read_timestep
 
 
@@ -49,8 +50,7 @@ def elastic(d, pr, Y):
     i, j = pr[:, 0], pr[:, 1]
     ri, rj = d['diameter'][i] / 2, d['diameter'][j] / 2
     r = np.hypot(d['x'][i] - d['x'][j], d['y'][i] - d['y'][j])
-    delta = np.clip(ri + rj - r, 0, None)
-    e = 0.4 * Y * np.sqrt(ri * rj / (ri + rj)) * delta ** 2.5
+    e = hertz_energy(hertz_g(Y, ri, rj), np.clip(ri + rj - r, 0, None))
     out = np.zeros(len(d['x']))
     np.add.at(out, i, e / 2)
     np.add.at(out, j, e / 2)
