@@ -76,3 +76,7 @@ add_test(NAME modes_tool COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/c
 # line or a usage error naming it, never a traceback (no LAMMPS run).
 add_test(NAME tools_bad_input COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_tools_bad_input.py
          ${PROJECT_SOURCE_DIR}/tools)
+
+# the tools' parameters come from the decks (in.params, in.packing, in.drive).
+add_test(NAME tools_params_from_decks COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_params.py
+         ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/inputs)

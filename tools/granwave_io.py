@@ -15,8 +15,9 @@ that the analyses share.
   BadInput           what the readers raise for a file that is not what they expect
 """
 import json
-import zipfile
+import os
 import re
+import zipfile
 
 import numpy as np
 
@@ -112,7 +113,8 @@ def read_front(path):
             step, nrows = (int(v) for v in lines[i].split())
             rows = lines[i + 1:i + 1 + nrows]
             if len(rows) != nrows:
-                raise ValueError("frame at step %d has %d of its %d rows" % (step, len(rows), nrows))
+                raise ValueError("frame at step %d has %d of its %d rows"
+                                 % (step, len(rows), nrows))
             steps.append(step)
             frames.append([float(line.split()[1]) for line in rows])
             i += 1 + nrows
@@ -205,6 +207,28 @@ def read_local(path):
         return np.loadtxt(rows, ndmin=2).reshape(n, len(lines[start].split()) - 2)
     except (ValueError, IndexError) as e:
         raise bad(e)
+
+
+def read_params(deck):
+    """The index variables a deck of inputs/ defines ({name: value}, a number
+    where it is one), its first definition of each: what a run of it uses
+    unless -var overrides it. The tools take D, g, dt and the drive's
+    frequency and acceleration from here (in.params, in.drive), not from
+    copies of their own."""
+    values = {}
+    with open(deck) as f:
+        for name, value in re.findall(r"^variable\s+(\S+)\s+index\s+(\S+)", f.read(), re.M):
+            try:
+                values.setdefault(name, float(value))
+            except ValueError:
+                values.setdefault(name, value)
+    return values
+
+
+def inputs_params(name):
+    """read_params of inputs/NAME in this repository."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    return read_params(os.path.join(root, "inputs", name))
 
 
 # the triangular lattice's row spacing in units of its bead diameter D (the

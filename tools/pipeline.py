@@ -26,7 +26,9 @@ import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
-G = 9.81
+from granwave_io import inputs_params  # noqa: E402
+
+G = inputs_params("in.params")["g"]
 # window: cycles of each lock-in window of the drive (inputs/in.drive);
 # g2: Fig. 3's second gravity in g, the paper's 4 where the packing stands:
 # at 256 x 256 it has no static equilibrium above 2-3 g (doc/paper.md)
@@ -37,8 +39,8 @@ SIZES = {
     "full": dict(NX=256, NY=256, DNX=256, DNY=256, duration=2.56, window=16, g2=2),
 }
 AMPLITUDES = (0.005, 0.01, 0.02, 0.04)   # Fig. 4, in D
-POLY_P = 0.01
-DT = 1e-6                         # inputs/in.params (pulses, drives); in.equilibrate: 2e-6
+POLY_P = inputs_params("in.packing")["P"]
+DT = inputs_params("in.params")["dt"]      # of the pulses and drives; in.equilibrate: its own
 
 
 def packing_name(disperse, nx, ny, g):

@@ -11,13 +11,13 @@ import numpy as np
 import analysis as an
 import drive as dr
 import figures as fg
-from granwave_io import (BadInput, read_course, read_dump, read_front, read_local, read_maps, read_speed,
-                         read_timestep, write_maps)
-from pipeline import POLY_P, scenes
+from granwave_io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
+                         read_maps, read_speed, read_timestep, write_maps)
+from pipeline import G, POLY_P, scenes
 
-D = 1e-3      # bead diameter (m), inputs/in.params
-ACCEL = 4.905  # drive acceleration amplitude (m/s^2), inputs/in.drive
-FREQ = 100     # drive frequency (Hz), inputs/in.drive
+D = inputs_params("in.params")["D"]           # bead diameter (m)
+ACCEL = inputs_params("in.drive")["accel"]    # drive acceleration amplitude (m/s^2)
+FREQ = inputs_params("in.drive")["freq"]      # drive frequency (Hz)
 
 
 def _by_id(d, key):
@@ -105,7 +105,8 @@ def pulses(out, sc, res):
         mean = res["depth_A%g" % A]["mean"]
         curves.append(("A = %g D, <v> = %.2f m/s" % (A, mean), h, v - mean, err))
     figs.append(fg.depth_curves(out, "fig4_amplitude.png",
-                                "front velocity vs depth, mean <v> removed, g = 9.81 m/s^2",
+                                "front velocity vs depth, mean <v> removed, g = %g m/s^2"
+                                % sc["gravities"][0],
                                 curves, "v - <v> (m/s)"))
     res["depth_poly"] = profile(sc["poly"])[3]
     res["poly_vs_mono_speed"] = res["depth_poly"]["mean"] / res["depth_A0.01"]["mean"]
@@ -260,9 +261,9 @@ def drives(out, size, sc, res, maps=False):
         res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, FREQ),
                                    window_cycles=cycles, network=meta["network"],
                                    run=dict(meta["run"], name=name))
-        label = "%s, %d x %d, cycles %d-%d of %d at 100 Hz" % (
+        label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * FREQ) - cycles,
-            round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ))
+            round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ), FREQ)
         figs.append(fg.amplitude_maps(out, fig_a, label, w["last"]))
         figs.append(fg.phase_maps(out, fig_p, label, w["last"]))
         if key == "mono":
@@ -313,7 +314,7 @@ def drive_rows(res, sc):
     (tools/drive.py; doc/paper.md)."""
     dm, dp, mp = res["drive_mono"], res["drive_poly"], res["drive_mono_vs_poly"]
     width, height = (sc["DNX"] - 1) * D, (sc["DNY"] - 1) * dr.ROW * D
-    rows = ["## Sec. IV: continuous drive (100 Hz, 0.5 g)", "",
+    rows = ["## Sec. IV: continuous drive (%g Hz, %g g)" % (FREQ, ACCEL / G), "",
             "Maps of the lock-in window of the last %d cycles (t = %s - %s s); \"prev\" "
             "is the window before it, \"early\" the one ending at t = %s s; displacements "
             "are window means (in.drive's displacement lock-in) unless called a snapshot. "
@@ -477,8 +478,9 @@ def drive_rows(res, sc):
         dr.rule_poly_expands(exp_, fp, height))
     err = max(dm["wall_amplitude_error"], dp["wall_amplitude_error"])
     row("driven wall: 0.5 g at 100 Hz",
-        "lock-in at the wall: max of abs(A/(0.5 g) - 1) = %s (mono), %s (poly); phase within "
-        "%s rad of pi" % (_f(dm["wall_amplitude_error"], 2), _f(dp["wall_amplitude_error"], 2),
+        "lock-in at the wall: max of abs(A/(%g m/s^2) - 1) = %s (mono), %s (poly); phase within "
+        "%s rad of pi" % (ACCEL, _f(dm["wall_amplitude_error"], 2),
+                          _f(dp["wall_amplitude_error"], 2),
                           _f(max(dm["wall_phase_error"], dp["wall_phase_error"]), 2)),
         (dr.AGREES, "the imposed drive, to round-off") if err < 1e-6 else
         (dr.DISAGREES, "the wall is off the imposed drive"))
@@ -505,17 +507,18 @@ def markdown(size, sc, res, figs, timings):
     lines = [
         "# granwave: S. Melin, PRE 49, 2353 (1994), `%s` run" % size, "",
         "Pulses on %d x %d packings (half height %d x %d), drives on %d x %d over %g s; "
-        "D = 1 mm, Y = %g Pa, dt = %g s (doc/calibration.md). All numbers below were "
+        "D = %g mm, Y = %g Pa, dt = %g s (doc/calibration.md). All numbers below were "
         "measured by this run (tools/paper %s); the paper's own values are qualitative."
         % (sc["NX"], sc["NY"], sc["NX"], sc["NY"] // 2, sc["DNX"], sc["DNY"], sc["duration"],
-           res["Y"], res["dt"], size), "",
+           D * 1e3, res["Y"], res["dt"], size), "",
         "Front velocity of a row: fix front/speed's least-squares slope of the front "
         "position (compute wave/front: the bead of maximum kinetic + elastic energy above the "
         "static one) while the front is in 20-80 %% of the width. Depth h = rows above x "
         "sqrt(3)/2 D. Exponent b: fit v = c h^b over the rows with h > 0 (standard error of "
         "the log-log least squares; in brackets b of the lower and the upper half of the "
         "rows). All fits, means <v> and slopes dv/dh use the rows below the free surface "
-        "(h > 0) whose front passed 80 %% of the width (%s). Surface/bottom: mean v of the %d rows below the surface row and of the "
+        "(h > 0) whose front passed 80 %% of the width (%s). Surface/bottom: mean v of the %d "
+        "rows below the surface row and of the "
         "bottom %d rows, next to the continuum law's (h_top/h_bottom)^(1/6) for the same rows."
         % (not_passed_text(res["rows_not_passed"]), r1["band"], r1["band"]), "",
         "| paper's claim | measured |", "|---|---|",
