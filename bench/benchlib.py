@@ -3,19 +3,20 @@ equilibrated scene they run on, how they run LAMMPS and read its timers."""
 import hashlib
 import os
 import re
-import shlex
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INPUTS = os.path.join(ROOT, "inputs")
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import pipeline  # noqa: E402  (the tools' MPI launcher)
 SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Output", "Other")
 
 
-def mpirun():
-    """The MPI launcher of the project's tests (GRANWAVE_MPIRUN)."""
-    return shlex.split(os.environ.get("GRANWAVE_MPIRUN",
-                                      "mpirun --allow-run-as-root --oversubscribe"))
+def mpirun(nproc):
+    """The tools' MPI launcher for nproc ranks (tools/pipeline.py's mpirun:
+    GRANWAVE_MPIRUN, else OpenMPI with the 64 KiB eager limit)."""
+    return pipeline.mpirun(nproc)
 
 
 def sh(cmd, cwd, log):
@@ -91,7 +92,7 @@ def ns(run, seconds):
 def timed(cmd, nproc):
     """cmd under /usr/bin/time -v (and mpirun for nproc > 1)."""
     cmd = ["/usr/bin/time", "-v"] + cmd
-    return mpirun() + ["-np", str(nproc)] + cmd if nproc > 1 else cmd
+    return mpirun(nproc) + cmd if nproc > 1 else cmd
 
 
 def cpu_share(stderr):

@@ -20,6 +20,7 @@ import hashlib
 import json
 import os
 import re
+import shlex
 import subprocess
 import sys
 import threading
@@ -27,6 +28,17 @@ import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
 from granwave_io import inputs_params  # noqa: E402
+
+# The MPI launcher of the tools and benches (GRANWAVE_MPIRUN overrides it):
+# OpenMPI with its shared-memory eager limit at 64 KiB, so that the 18 KB
+# ghost messages of a 256 x 256 packing on 2 ranks go eagerly, not by
+# rendezvous (doc/performance.md: 1.94x one rank against 1.77x)
+MPIRUN = "mpirun --allow-run-as-root --oversubscribe --mca btl_vader_eager_limit 65536"
+
+
+def mpirun(np_):
+    """The command prefix of an NP-rank run."""
+    return shlex.split(os.environ.get("GRANWAVE_MPIRUN", MPIRUN)) + ["-np", str(np_)]
 
 G = inputs_params("in.params")["g"]
 # window: cycles of each lock-in window of the drive (inputs/in.drive);
@@ -240,11 +252,7 @@ class Runner:
                 and os.path.exists(os.path.join(self.outdir, task.resume)))
 
     def command(self, task, resume=False):
-        cmd = []
-        if self.np > 1:
-            cmd = ["mpirun", "-np", str(self.np), "--oversubscribe"]
-            if os.geteuid() == 0:
-                cmd.insert(1, "--allow-run-as-root")
+        cmd = mpirun(self.np) if self.np > 1 else []
         cmd += [self.lmp, "-in", os.path.join(self.inputs, task.deck), "-nocite",
                 "-screen", "none", "-log", self.log(task), "-var", "inputs", self.inputs]
         variables = dict(dict(engine="granwave"), **task.variables)

@@ -36,6 +36,7 @@ sys.path.insert(0, TOOLS)
 import analysis     # noqa: E402
 import granwave_io  # noqa: E402
 import module_help  # noqa: E402
+import pipeline     # noqa: E402
 
 FRONTS = ("energy", "displacement")
 AMPLITUDES = "1e-6,1e-5,1e-4,1e-3,0.003,0.01,0.02,0.04"
@@ -43,8 +44,7 @@ AMPLITUDES = "1e-6,1e-5,1e-4,1e-3,0.003,0.01,0.02,0.04"
 
 def lammps(lmp, np_, deck, cwd, log, **variables):
     """Run inputs/DECK in CWD (log file LOG) with -var NAME VALUE each; its screen output."""
-    cmd = ([] if np_ == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np",
-                                str(np_)])
+    cmd = [] if np_ == 1 else pipeline.mpirun(np_)
     cmd += [lmp, "-in", os.path.join(ROOT, "inputs", deck), "-log", log, "-var", "inputs",
             os.path.join(ROOT, "inputs"), "-var", "engine", "granwave", "-nocite"]
     for k, v in variables.items():
