@@ -22,7 +22,6 @@ frame with the row's fitted speed. Speed: (NX-2) D / crossing time, and the medi
 a least-squares slope of front x(t) while the front is between 20 % and 80 %
 of the row.
 """
-import argparse
 import glob
 import re
 import sys
@@ -63,8 +62,7 @@ def row_length(y, D):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = module_help.parser(__doc__)
     ap.add_argument('prefix', metavar='PREFIX', help='reads PREFIX.<step>.dump')
     ap.add_argument('--Y', type=module_help.positive, required=True, help='Hertz constant of the run (Pa)')
     ap.add_argument('--log', metavar='LOG', help="the run's LAMMPS log: the time step")

@@ -10,11 +10,12 @@ e.g. from a restart file:
   write_dump all custom X.dump id x y diameter modify format float %.10g
 Prints, every EVERY rows, the row's largest gap x[j+1] - x[j] - (d[j] + d[j+1])/2
 (m, negative = overlap), where it lies, and the largest over all rows."""
-import argparse
+
 import sys
 
 import numpy as np
 
+import module_help
 from granwave_io import lattice, read_dump
 
 
@@ -27,8 +28,7 @@ def row_gaps(d, nx, diameter):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = module_help.parser(__doc__)
     ap.add_argument("dump", metavar="DUMP", help="text dump with id x y [diameter]")
     ap.add_argument("--nx", type=int, metavar="NX",
                     help="beads per row (default: the square root of the count, a square box)")

@@ -11,11 +11,13 @@ import sys
 
 
 def parser(doc):
-    """The argument parser of a command of tools/ whose module docstring is
-    its help: the first paragraph the description, the rest the epilog."""
-    return argparse.ArgumentParser(description=doc.split("\n\n")[0],
+    """The argument parser of every command of tools/, whose module
+    docstring is its help: the first paragraph the description, the rest
+    (if any) the epilog."""
+    first, _, rest = doc.partition("\n\n")
+    return argparse.ArgumentParser(description=first,
                                    formatter_class=argparse.RawDescriptionHelpFormatter,
-                                   epilog=doc.split("\n\n", 1)[1])
+                                   epilog=rest or None)
 
 
 def positive(text):
