@@ -63,3 +63,8 @@ set_tests_properties(pair_hertz_lattice_tolerance_changed PROPERTIES PASS_REGULA
   "tolerance 0.2 is not the 0.05 the topology was frozen with.*Reading restart file.*tolerance 0.2 is not the 0.05")
 set_tests_properties(pair_hertz_lattice_tolerance_same PROPERTIES
   FAIL_REGULAR_EXPRESSION "WARNING: Pair hertz/lattice: tolerance|ERROR" PASS_REGULAR_EXPRESSION "Loop time")
+
+# its forces as data (tests/data/hertz_lattice_forces.txt, as upstream's
+# force-style YAML): a change of the force law shows as a failure and, after
+# --record, as the diff of that file.
+granwave_deck_check(pair_hertz_lattice_reference_forces check_reference_forces.py)
