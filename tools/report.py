@@ -507,7 +507,8 @@ def markdown(size, sc, res, figs, timings):
     lines = [
         "# granwave: S. Melin, PRE 49, 2353 (1994), `%s` run" % size, "",
         "Pulses on %d x %d packings (half height %d x %d), drives on %d x %d over %g s; "
-        "D = %g mm, Y = %g Pa, dt = %g s (doc/calibration.md). All numbers below were "
+        "D = %g mm, Y = %g Pa, dt = %g s (doc/calibration.md; the drive's error against "
+        "its time step: doc/accuracy.md). All numbers below were "
         "measured by this run (tools/paper %s); the paper's own values are qualitative."
         % (sc["NX"], sc["NY"], sc["NX"], sc["NY"] // 2, sc["DNX"], sc["DNY"], sc["duration"],
            D * 1e3, res["Y"], res["dt"], size), "",
