@@ -53,6 +53,17 @@ struct DrivenChain {
     prescribed[0] = A;
     dof[2 * (N - 1)] = Dof::HELD;
   }
+  // the analytic x amplitude of bead i at w: A sin((L - i) q) / sin(L q),
+  // L = N - 1, cos q = 1 - w^2 m / (2 k)
+  double analytic(int i, double w) const
+  {
+    const double q = std::acos(1.0 - w * w * MASS / (2.0 * k));
+    return A * std::sin((N - 1 - i) * q) / std::sin((N - 1) * q);
+  }
+  bool response(double w, Eigen::VectorXcd &U) const
+  {
+    return drive_response(m, mass, dof, prescribed, w, U);
+  }
 };
 
 }    // namespace
@@ -105,19 +116,14 @@ TEST(LinearLattice, UndampedChainIsTheAnalyticDiscreteChain)
   // of its edge 2 sqrt(k / m))
   const DrivenChain c;
   const int N = DrivenChain::N;
-  const double A = DrivenChain::A, k = c.k;
-  const LatticeMatrices &m = c.m;
-  const std::vector<double> &mass = c.mass, &prescribed = c.prescribed;
-  const std::vector<Dof> &dof = c.dof;
-  const double w_edge = 2.0 * std::sqrt(k / MASS);
+  const double w_edge = 2.0 * std::sqrt(c.k / MASS);
   for (const double frac : {0.05, 0.4, 0.93}) {
     const double w = frac * w_edge;
     Eigen::VectorXcd U;
-    ASSERT_TRUE(drive_response(m, mass, dof, prescribed, w, U));
-    const double q = std::acos(1.0 - w * w * MASS / (2.0 * k));
+    ASSERT_TRUE(c.response(w, U));
     for (int i = 0; i < N; ++i) {
-      const double want = A * std::sin((N - 1 - i) * q) / std::sin((N - 1) * q);
-      EXPECT_NEAR(U[2 * i].real(), want, 1e-9 * A) << "w/w_edge " << frac << " bead " << i;
+      EXPECT_NEAR(U[2 * i].real(), c.analytic(i, w), 1e-9 * DrivenChain::A)
+          << "w/w_edge " << frac << " bead " << i;
       EXPECT_EQ(U[2 * i].imag(), 0.0);
       EXPECT_EQ(U[2 * i + 1], std::complex<double>(0.0));
     }
@@ -130,20 +136,16 @@ TEST(LinearLattice, UndampedChainAtItsResonanceIsSingular)
   // response (false), where 1e-6 off it the response is the analytic one
   const DrivenChain c;
   const int N = DrivenChain::N;
-  const double A = DrivenChain::A, k = c.k;
-  const LatticeMatrices &m = c.m;
-  const std::vector<double> &mass = c.mass, &prescribed = c.prescribed;
-  const std::vector<Dof> &dof = c.dof;
-  const double w_res = 2.0 * std::sqrt(k / MASS) * std::sin(M_PI / (2.0 * (N - 1)));
+  const double w_res = 2.0 * std::sqrt(c.k / MASS) * std::sin(M_PI / (2.0 * (N - 1)));
   Eigen::VectorXcd U;
-  EXPECT_FALSE(drive_response(m, mass, dof, prescribed, w_res, U));
-  EXPECT_FALSE(drive_response(m, mass, dof, prescribed, w_res * (1 + 1e-13), U));
+  EXPECT_FALSE(c.response(w_res, U));
+  EXPECT_FALSE(c.response(w_res * (1 + 1e-13), U));
   const double w = w_res * (1 + 1e-6);
-  ASSERT_TRUE(drive_response(m, mass, dof, prescribed, w, U));
-  const double q = std::acos(1.0 - w * w * MASS / (2.0 * k));
+  ASSERT_TRUE(c.response(w, U));
   for (int i = 0; i < N; ++i) {
-    const double want = A * std::sin((N - 1 - i) * q) / std::sin((N - 1) * q);
-    EXPECT_NEAR(U[2 * i].real(), want, 1e-6 * std::abs(want) + 1e-9 * A) << "bead " << i;
+    const double want = c.analytic(i, w);
+    EXPECT_NEAR(U[2 * i].real(), want, 1e-6 * std::abs(want) + 1e-9 * DrivenChain::A)
+        << "bead " << i;
   }
 }
 
