@@ -73,16 +73,21 @@ inline void gershgorin_bounds(const Eigen::SparseMatrix<double> &A, double &lo, 
   hi = (diag + off).maxCoeff();
 }
 
+// A - s I
+inline Eigen::SparseMatrix<double> shifted(const Eigen::SparseMatrix<double> &A, double s)
+{
+  Eigen::SparseMatrix<double> I(A.rows(), A.cols());
+  I.setIdentity();
+  return A - s * I;
+}
+
 // The number of eigenvalues of A below x: the negative pivots of an LDL^T
 // of A - x I (Sylvester's law of inertia). False where a pivot is within
 // round-off of 0 (x at an eigenvalue): the count cannot be trusted there.
 inline bool eigenvalues_below(const Eigen::SparseMatrix<double> &A, double x, double scale,
                               int &count)
 {
-  Eigen::SparseMatrix<double> I(A.rows(), A.cols());
-  I.setIdentity();
-  const Eigen::SparseMatrix<double> B = A - x * I;
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(B);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(shifted(A, x));
   if (ldlt.info() != Eigen::Success) return false;
   const Eigen::VectorXd d = ldlt.vectorD();
   if (!d.allFinite() || d.cwiseAbs().minCoeff() <= 1e-13 * scale) return false;
@@ -106,9 +111,7 @@ class DeflatedShiftSolve {
   void set_shift(const double &s)
   {
     if (factored_ && s == shift_) return;
-    Eigen::SparseMatrix<double> I(A_.rows(), A_.cols());
-    I.setIdentity();
-    lu_.compute(A_ - s * I);
+    lu_.compute(shifted(A_, s));
     factored_ = lu_.info() == Eigen::Success;
     if (!factored_) throw std::invalid_argument("lattice modes: singular shift");
     shift_ = s;

@@ -14,6 +14,7 @@ that the analyses share.
   lattice(x, y, nx)  atom indices as idx[row, column] (row 0 lowest, columns by x)
   BadInput           what the readers raise for a file that is not what they expect
 """
+import functools
 import json
 import os
 import re
@@ -225,8 +226,10 @@ def read_params(deck):
     return values
 
 
+@functools.lru_cache(maxsize=None)
 def inputs_params(name):
-    """read_params of inputs/NAME in this repository."""
+    """read_params of inputs/NAME in this repository, read once (the tools
+    only read the values)."""
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     return read_params(os.path.join(root, "inputs", name))
 
