@@ -76,8 +76,9 @@ endfunction()
 # a non-zero exit, and must not crash (checks/expect_error.sh checks all
 # three). Each runs in its own build directory, so nothing is written into
 # the source tree; decks find decks/ (and data/ beside it) and inputs/
-# through -var decks and -var inputs. A regex may hold ';', no field may
-# hold '|'.
+# through -var decks and -var inputs. A regex may hold ';'; an alternative
+# is written '\\|' (a bare '|' separates fields), for messages that differ
+# between LAMMPS versions.
 function(granwave_error_cases prefix deck)
   if(ARGC LESS 3)
     message(FATAL_ERROR "granwave_error_cases(${prefix} ${deck}): no cases")
@@ -85,7 +86,7 @@ function(granwave_error_cases prefix deck)
   math(EXPR last "${ARGC} - 1")
   foreach(k RANGE 2 ${last})
     # fields one by one: a list would split the regex at its ';'
-    set(rest "${ARGV${k}}|")
+    string(REPLACE "\\|" "<alt>" rest "${ARGV${k}}|")
     set(fields_seen 0)
     set(vars)
     while(NOT rest STREQUAL "")
@@ -96,7 +97,7 @@ function(granwave_error_cases prefix deck)
       if(fields_seen EQUAL 0)
         set(name "${field}")
       elseif(fields_seen EQUAL 1)
-        set(regex "${field}")
+        string(REPLACE "<alt>" "|" regex "${field}")
       else()
         string(FIND "${field}" "=" eq)
         if(eq LESS 1)

@@ -69,9 +69,10 @@ granwave_error_cases(linear_response linear_response.lmp
 # of target; a chain's analytic spectrum, serial and np 2; bad input.
 granwave_kernel_test(test_lattice_modes)
 granwave_deck_check(linear_modes check_linear_modes.py)
+# 1e400: the compute's own check, or LAMMPS's range check (4 Feb 2025)
 granwave_error_cases(linear_modes linear_modes.lmp
     "negative_freq|FREQ -5 must be a finite frequency >= 0|freq=-5"
-    "infinite_freq|FREQ 1e400 must be a finite frequency >= 0|freq=1e400"
+    "infinite_freq|FREQ 1e400 must be a finite frequency >= 0\\|number 1e400 .* out of range|freq=1e400"
     "too_few_free|fewer than N [+] 1 = 5 free components. use a smaller N|NX=3"
     "huge_n|fewer than N [+] 1 = 100001 components .40 atoms, 2 each.. use a smaller N|nmodes=100000")
 

@@ -12,12 +12,14 @@ add_test(NAME drive_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/chec
 granwave_deck_check(packing_constructions check_packings.py ${PROJECT_SOURCE_DIR}/inputs)
 
 # Bad construction options of inputs/in.packing: an ERROR line and exit 1.
+# A number that is not one: LAMMPS of 2022 reads it as 0 in a formula, so the
+# deck's check fails as an if; 4 Feb 2025 names the variable.
 granwave_error_cases(packing_bad ../../inputs/in.packing
     "construction|construction must be sites, spaced or deposit, not lattice|construction=lattice"
     "spacing|spacing must be at least 1|construction=spaced|spacing=0.99"
     "fraction|needs whole NX >= 1 and NY >= 1 .* not NX 16.5|NX=16.5"
     "p_one|needs 0 <= P < 1 .* not P 1,|P=1"
-    "not_a_number|Invalid Boolean syntax in if command|P=abc")
+    "not_a_number|Invalid Boolean syntax in if command\\|Variable P: Non-numeric|P=abc")
 granwave_error_cases(equilibrate_bad ../../inputs/in.equilibrate
     "dt_zero|in.equilibrate needs dt > 0.*dt 0,|dt=0"
     "chunk_negative|in.equilibrate needs .*chunk -1,|chunk=-1")
@@ -36,12 +38,12 @@ granwave_error_cases(static_bad ../../inputs/in.static
 granwave_error_cases(pulse_bad ../../inputs/in.pulse
     "frontat|in.pulse frontat must be 0 .* not 1.5|frontat=1.5"
     "no_step|in.pulse needs A > 0 .*: A 0,|A=0"
-    "step_not_a_number|Invalid Boolean syntax in if command|A=abc"
+    "step_not_a_number|Invalid Boolean syntax in if command\\|Variable A: Non-numeric|A=abc"
     "arrive_zero|in.pulse needs .*0 < arrive <= 1.*arrive 0,|arrive=0"
     "network|in.pulse network must be yes or no, not maybe|network=maybe")
 granwave_error_cases(drive_deck_bad ../../inputs/in.drive
     "freq_zero|in.drive needs freq > 0 .*freq 0,|freq=0"
-    "freq_not_a_number|Invalid Boolean syntax in if command|freq=abc"
+    "freq_not_a_number|Invalid Boolean syntax in if command\\|Variable freq: Non-numeric|freq=abc"
     "nchunk_fraction|in.drive needs .*whole nchunk >= 1.*nchunk 2.5,|nchunk=2.5")
 granwave_deck_check(pulse_arrival check_pulse_arrival.py ${PROJECT_SOURCE_DIR}/inputs
                     ${PROJECT_SOURCE_DIR}/tools)
