@@ -8,6 +8,10 @@
    its last sample (the next one falls into the next cycle), and only
    committed (whole) cycles enter the output:
    the least-squares fit a = p0 cos + p1 sin + p2 = A sin(wt + phi) + p2.
+   With displace the signal is a displacement u, and a cycle is committed
+   at the first sample after it: u and v there and at the first sample
+   close the integration by parts that gives the acceleration's fit from
+   u's samples (lsq_kernel.h).
    All sums are per-atom state that migrates, follows sorting and is
    written to restart files, so a restarted drive continues its lock-in.
 ------------------------------------------------------------------------- */
@@ -28,6 +32,7 @@
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -38,7 +43,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), tstart(0.0), accel_fix(nullptr), signal_compute(nullptr), last_step(-1), cycle(-1), ncycles(0),
+    Fix(lmp, narg, arg), tstart(0.0), displace(false), t_first(0.0), t_last(0.0), h_sampled(0.0),
+    accel_fix(nullptr), signal_compute(nullptr), last_step(-1), cycle(-1), ncycles(0),
     nsamples(0.0), nsamples_partial(0.0), sums(nullptr), result(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal fix lockin command: expected FREQ");
@@ -49,9 +55,10 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 4;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "start") != 0 && strcmp(arg[iarg], "every") != 0 &&
-        strcmp(arg[iarg], "accel") != 0 && strcmp(arg[iarg], "signal") != 0)
-      error->all(FLERR, "Illegal fix lockin command: unknown keyword {} (start, every, accel "
-                        "or signal)", arg[iarg]);
+        strcmp(arg[iarg], "accel") != 0 && strcmp(arg[iarg], "signal") != 0 &&
+        strcmp(arg[iarg], "displace") != 0)
+      error->all(FLERR, "Illegal fix lockin command: unknown keyword {} (start, every, accel, "
+                        "signal or displace)", arg[iarg]);
     if (iarg + 2 > narg)
       error->all(FLERR, "Illegal fix lockin command: missing value for {}", arg[iarg]);
     if (strcmp(arg[iarg], "start") == 0) {
@@ -62,8 +69,8 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
       if (nevery < 1)
         error->all(FLERR, "Illegal fix lockin every {}: must be >= 1 (sample every N steps)",
                    arg[iarg + 1]);
-    } else if (strcmp(arg[iarg], "accel") == 0 || strcmp(arg[iarg], "signal") == 0) {
-      // accel f_ID is signal f_ID; signal also takes a compute (c_ID)
+    } else {
+      // accel f_ID is signal f_ID; signal and displace also take a compute (c_ID)
       const bool accel = arg[iarg][0] == 'a';
       const char *v = arg[iarg + 1];
       const bool ok = (strncmp(v, "f_", 2) == 0 || (!accel && strncmp(v, "c_", 2) == 0)) && v[2];
@@ -71,8 +78,9 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Illegal fix lockin {} {}: must be {}", arg[iarg], v,
                    accel ? "f_ID" : "c_ID or f_ID");
       if (!id_signal.empty())
-        error->all(FLERR, "Illegal fix lockin command: accel or signal given twice");
+        error->all(FLERR, "Illegal fix lockin command: accel, signal or displace given twice");
       id_signal = v;
+      displace = arg[iarg][0] == 'd';
     }
     iarg += 2;
   }
@@ -82,12 +90,15 @@ FixLockin::FixLockin(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
-  size_peratom_cols = NRESULT;
+  // with displace: the acceleration's fit, then the displacement's
+  nsums = NSUMS + (displace ? NENDS : 0);
+  nresult = displace ? 2 * NFIT : NFIT;
+  size_peratom_cols = nresult;
   peratom_freq = 1;
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  maxexchange = NSUMS;
+  maxexchange = nsums;
 
   gram.setZero();
   gram_partial.setZero();
@@ -129,6 +140,8 @@ void FixLockin::init()
                "Fix lockin: a drive period of {} s is shorter than three samples ({} s apart: "
                "every {} timesteps); sample more often",
                1.0 / freq, nevery * update->dt, nevery);
+
+  if (displace) check_displace_sampling();
 
   accel_fix = nullptr;
   signal_compute = nullptr;
@@ -194,6 +207,23 @@ Fix *FixLockin::default_accel()
 void FixLockin::reset_dt()
 {
   clock.anchor(update->ntimestep, update->dt);
+  if (displace) check_displace_sampling();
+}
+
+/* ----------------------------------------------------------------------
+   displace: the sums are integrals of u only if all their samples are h
+   apart
+------------------------------------------------------------------------- */
+
+void FixLockin::check_displace_sampling()
+{
+  const double h = nevery * update->dt;
+  if (nsamples + nsamples_partial > 0.0 && std::fabs(h - h_sampled) > 1e-12 * h_sampled)
+    error->all(FLERR,
+               "Fix lockin {} displace: the sampling interval changed from {} s to {} s in the "
+               "middle of the fit; keep the timestep, or define a new fix lockin",
+               id, h_sampled, h);
+  h_sampled = h;
 }
 
 /* ----------------------------------------------------------------------
@@ -228,9 +258,27 @@ void FixLockin::sample()
   const double cycles = (t - tstart) * freq + 1e-9;
   if (cycles < 0.0) return;
   const bigint k = static_cast<bigint>(std::floor(cycles));
-  // (a cycle is committed at its last sample, below; a partial one here
-  // only if the time step changed since)
-  if (cycle >= 0 && k > cycle && nsamples_partial > 0.0) commit();
+  double *const *value = nullptr;    // the signal's per-atom array; f/m without one
+  if (signal_compute) {
+    modify->clearstep_compute();
+    if (!(signal_compute->invoked_flag & Compute::INVOKED_PERATOM)) {
+      signal_compute->compute_peratom();
+      signal_compute->invoked_flag |= Compute::INVOKED_PERATOM;
+    }
+    // a compute that tallies during the force evaluation must know it is due
+    modify->addstep_compute(update->ntimestep + nevery);
+    value = signal_compute->array_atom;
+  } else if (accel_fix) {
+    value = accel_fix->array_atom;
+  }
+
+  // (a cycle is committed at its last sample, below; with displace here,
+  // where this sample ends it; else here only if the time step changed)
+  if (cycle >= 0 && k > cycle && nsamples_partial > 0.0) commit(value, t);
+  if (displace && cycle < 0) {
+    t_first = t;
+    store_ends(value, 0);
+  }
   cycle = k;
 
   const Eigen::Vector3d phi = granwave::lockin_basis(omega * t);
@@ -244,27 +292,16 @@ void FixLockin::sample()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int gbit = groupbit;
+  const int stride = nsums;
   double *sum = sums[0];
   auto add = [&](int i, double ax, double ay) {
-    double *s = sum + static_cast<bigint>(NSUMS) * i + 2 * NB;
+    double *s = sum + static_cast<bigint>(stride) * i + 2 * NB;
     for (int b = 0; b < NB; b++) s[b] += ax * basis[b];
     for (int b = 0; b < NB; b++) s[NB + b] += ay * basis[b];
   };
-  if (signal_compute) {
-    modify->clearstep_compute();
-    if (!(signal_compute->invoked_flag & Compute::INVOKED_PERATOM)) {
-      signal_compute->compute_peratom();
-      signal_compute->invoked_flag |= Compute::INVOKED_PERATOM;
-    }
-    // a compute that tallies during the force evaluation must know it is due
-    modify->addstep_compute(update->ntimestep + nevery);
-    double *const *value = signal_compute->array_atom;
+  if (value) {
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & gbit) add(i, value[i][0], value[i][1]);
-  } else if (accel_fix) {
-    double *const *accel = accel_fix->array_atom;
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & gbit) add(i, accel[i][0], accel[i][1]);
   } else {
     double *const *f = atom->f;
     const double ftm2v = force->ftm2v;
@@ -276,19 +313,39 @@ void FixLockin::sample()
         add(i, fm * f[i][0], fm * f[i][1]);
       }
   }
+  if (displace) return;
   // the cycle's last sample: the next falls into the next cycle. Committed
   // now, so that output at a window's end has its last cycle whatever the
   // sampling
   const double next = (clock.time(update->ntimestep + nevery) - tstart) * freq + 1e-9;
-  if (static_cast<bigint>(std::floor(next)) > k) commit();
+  if (static_cast<bigint>(std::floor(next)) > k) commit(value, t);
+}
+
+/* ----------------------------------------------------------------------
+   displace: u (the signal) and v of the atoms in the group, at the first
+   sample (at = 0) or at the one that ends the committed cycles (at = 4)
+------------------------------------------------------------------------- */
+
+void FixLockin::store_ends(double *const *u, int at)
+{
+  double *const *v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double *e = sums[i] + NSUMS + at;
+    e[0] = u[i][0];
+    e[1] = u[i][1];
+    e[2] = v[i][0];
+    e[3] = v[i][1];
+  }
 }
 
 /* ----------------------------------------------------------------------
    the current cycle is complete: add it to the committed sums and update
-   the output of every atom
+   the output of every atom (with displace, t and signal are the time and
+   values of the sample that ends it)
 ------------------------------------------------------------------------- */
 
-void FixLockin::commit()
+void FixLockin::commit(double *const *signal, double t)
 {
   gram += gram_partial;
   gram_partial.setZero();
@@ -296,6 +353,10 @@ void FixLockin::commit()
   nsamples_partial = 0.0;
   ncycles++;
   gram_inverse = gram.inverse();
+  if (displace) {
+    t_last = t;
+    store_ends(signal, 4);
+  }
 
   for (int i = 0; i < atom->nlocal; i++) {
     for (int k = 0; k < 2 * NB; k++) {
@@ -311,11 +372,23 @@ void FixLockin::commit()
 void FixLockin::finish(int i)
 {
   if (ncycles == 0 || !(atom->mask[i] & groupbit)) {
-    for (int k = 0; k < NRESULT; k++) result[i][k] = 0.0;
+    for (int k = 0; k < nresult; k++) result[i][k] = 0.0;
     return;
   }
+  // with displace the signal's own fit goes after the acceleration's
+  double *fit = result[i] + (displace ? NFIT : 0);
   for (int d = 0; d < 2; d++) {
     const granwave::LockinResult r = granwave::lockin_result(gram_inverse, &sums[i][d * NB]);
+    fit[2 * d] = r.amplitude;
+    fit[2 * d + 1] = r.phase;
+    fit[4 + d] = r.mean;
+  }
+  if (!displace) return;
+  const double *e = sums[i] + NSUMS;
+  for (int d = 0; d < 2; d++) {
+    const granwave::LockinEnds ends = {t_first, e[d], e[2 + d], t_last, e[4 + d], e[6 + d]};
+    const granwave::LockinResult r =
+        granwave::lockin_second_derivative(omega, h_sampled, &sums[i][d * NB], ends);
     result[i][2 * d] = r.amplitude;
     result[i][2 * d + 1] = r.phase;
     result[i][4 + d] = r.mean;
@@ -345,6 +418,11 @@ void FixLockin::write_restart(FILE *fp)
   list.push_back(nsamples_partial);
   for (int k = 0; k < NB * NB; k++) list.push_back(gram(k));
   for (int k = 0; k < NB * NB; k++) list.push_back(gram_partial(k));
+  if (displace) {
+    list.push_back(t_first);
+    list.push_back(t_last);
+    list.push_back(h_sampled);
+  }
   const int size = static_cast<int>(list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -366,6 +444,11 @@ void FixLockin::restart(char *buf)
   nsamples_partial = list[m++];
   for (int k = 0; k < NB * NB; k++) gram(k) = list[m++];
   for (int k = 0; k < NB * NB; k++) gram_partial(k) = list[m++];
+  if (displace) {
+    t_first = list[m++];
+    t_last = list[m++];
+    h_sampled = list[m++];
+  }
   if (ncycles > 0) gram_inverse = gram.inverse();
 }
 
@@ -376,29 +459,29 @@ granwave::RestartArgs FixLockin::restart_args() const
       .number("frequency", freq)
       .number("start", tstart)
       .number("every", nevery)
-      .text("signal", id_signal);
+      .text("signal", displace ? "displace " + id_signal : id_signal);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixLockin::grow_arrays(int nmax)
 {
-  memory->grow(sums, nmax, NSUMS, "lockin:sums");
-  memory->grow(result, nmax, NRESULT, "lockin:result");
+  memory->grow(sums, nmax, nsums, "lockin:sums");
+  memory->grow(result, nmax, nresult, "lockin:result");
   array_atom = result;
 }
 
 void FixLockin::copy_arrays(int i, int j, int /*delflag*/)
 {
-  memcpy(sums[j], sums[i], NSUMS * sizeof(double));
-  memcpy(result[j], result[i], NRESULT * sizeof(double));
+  memcpy(sums[j], sums[i], nsums * sizeof(double));
+  memcpy(result[j], result[i], nresult * sizeof(double));
 }
 
 // atoms created during the run enter with empty sums
 void FixLockin::set_arrays(int i)
 {
-  for (int k = 0; k < NSUMS; k++) sums[i][k] = 0.0;
-  for (int k = 0; k < NRESULT; k++) result[i][k] = 0.0;
+  for (int k = 0; k < nsums; k++) sums[i][k] = 0.0;
+  for (int k = 0; k < nresult; k++) result[i][k] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -407,15 +490,15 @@ void FixLockin::set_arrays(int i)
 
 int FixLockin::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < NSUMS; k++) buf[k] = sums[i][k];
-  return NSUMS;
+  for (int k = 0; k < nsums; k++) buf[k] = sums[i][k];
+  return nsums;
 }
 
 int FixLockin::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < NSUMS; k++) sums[nlocal][k] = buf[k];
+  for (int k = 0; k < nsums; k++) sums[nlocal][k] = buf[k];
   finish(nlocal);
-  return NSUMS;
+  return nsums;
 }
 
 /* ----------------------------------------------------------------------
@@ -424,9 +507,9 @@ int FixLockin::unpack_exchange(int nlocal, double *buf)
 
 int FixLockin::pack_restart(int i, double *buf)
 {
-  buf[0] = NSUMS + 1;
-  for (int k = 0; k < NSUMS; k++) buf[k + 1] = sums[i][k];
-  return NSUMS + 1;
+  buf[0] = nsums + 1;
+  for (int k = 0; k < nsums; k++) buf[k + 1] = sums[i][k];
+  return nsums + 1;
 }
 
 void FixLockin::unpack_restart(int nlocal, int nth)
@@ -434,23 +517,23 @@ void FixLockin::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  for (int k = 0; k < NSUMS; k++) sums[nlocal][k] = extra[nlocal][m + 1 + k];
+  for (int k = 0; k < nsums; k++) sums[nlocal][k] = extra[nlocal][m + 1 + k];
   finish(nlocal);
 }
 
 int FixLockin::size_restart(int /*nlocal*/)
 {
-  return NSUMS + 1;
+  return nsums + 1;
 }
 
 int FixLockin::maxsize_restart()
 {
-  return NSUMS + 1;
+  return nsums + 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixLockin::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * (NSUMS + NRESULT) * sizeof(double);
+  return static_cast<double>(atom->nmax) * (nsums + nresult) * sizeof(double);
 }

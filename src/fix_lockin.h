@@ -49,13 +49,19 @@ class FixLockin : public Fix {
 
  private:
   // per atom: projections on the basis of the committed whole cycles (x
-  // then y), then those of the current, incomplete cycle
+  // then y), then those of the current, incomplete cycle; with displace
+  // then u and v (x, y) at the start and at the end of the committed cycles
   static constexpr int NB = granwave::LOCKIN_NBASIS;
   static constexpr int NSUMS = 4 * NB;
-  static constexpr int NRESULT = 6;    // amp_x phase_x amp_y phase_y mean_x mean_y
+  static constexpr int NENDS = 8;    // u0x u0y v0x v0y u1x u1y v1x v1y
+  static constexpr int NFIT = 6;     // amp_x phase_x amp_y phase_y mean_x mean_y
 
   double freq, omega, tstart;
-  std::string id_signal;           // signal (or accel) f_ID or c_ID; "" for the default
+  std::string id_signal;           // signal (or accel, displace) f_ID or c_ID; "" for the default
+  bool displace;                   // fit the acceleration as the signal's second derivative
+  int nsums, nresult;              // per atom: sums (and ends); output columns
+  double t_first, t_last;          // displace: times of the first sample and of the committed end
+  double h_sampled;                // displace: the sampling interval of the sums
   class Fix *accel_fix;            // the signal's fix, or the default's fix gear5
   class Compute *signal_compute;   // the signal's compute
   std::string id_accel_logged;     // the fix gear5 taken without accel, said once
@@ -71,8 +77,10 @@ class FixLockin : public Fix {
 
   granwave::RestartArgs restart_args() const;
   class Fix *default_accel();
+  void check_displace_sampling();
   void sample();
-  void commit();
+  void store_ends(double *const *u, int at);
+  void commit(double *const *signal, double t);
   void finish(int i);
 };
 

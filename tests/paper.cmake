@@ -58,7 +58,8 @@ add_test(NAME gaps_analysis COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check
 granwave_error_cases(drive_error drive_bad.lmp
     "window_too_long|window = 99 cycles of a 2-cycle drive. use -var window 1 or less|window=99"
     "window_zero|window = 0 cycles of a 2-cycle drive|window=0"
-    "resume|resume must be no .* or yes .*, not maybe|window=1|resume=maybe")
+    "resume|resume must be no .* or yes .*, not maybe|window=1|resume=maybe"
+    "dispevery|samples every 7 steps, but its windows end at steps 10000, 10000 and 20000|window=1|dispevery=7")
 # inputs/in.linear against the response of the state its drive starts from
 # (not of the driven state at its last step), serial and np 2.
 granwave_deck_check(linear_deck check_linear_deck.py ${PROJECT_SOURCE_DIR}/inputs)

@@ -16,7 +16,7 @@ import numpy as np
 from granwave_io import ROW, BadInput, lattice
 
 LOCKIN = ("ax_amp", "ax_phase", "ay_amp", "ay_phase", "ax_mean", "ay_mean")
-# in.drive's lock-in of the displacement (fix disp*): its window means
+# the displacement's own fit in the same fix lockin displace: its window means
 DISPLACEMENT = ("ux_amp", "ux_phase", "uy_amp", "uy_phase", "ux_mean", "uy_mean")
 
 PEAK = 3.0            # a peak bead: amplitude above PEAK times the local trend
@@ -39,17 +39,16 @@ COLUMNS = ("id", "x", "y", "vx", "vy", "diameter") + LOCKIN + ("dx", "dy", "d",
 
 def window_columns(d, path, snapshot=True):
     """The columns of one of in.drive's window dumps ({column: array}, as
-    granwave_io.read_dump gives them) under the names of COLUMNS: the fix
-    lockin of the acceleration (f_lock*[1..6]) as LOCKIN, the displacement's
-    (f_disp*[1..6]) as DISPLACEMENT, compute displace/atom as SNAPSHOT (not
+    granwave_io.read_dump gives them) under the names of COLUMNS: fix lockin
+    displace's fit of the acceleration (f_lock*[1..6]) as LOCKIN, of the
+    displacement (f_lock*[7..12]) as DISPLACEMENT, compute displace/atom as SNAPSHOT (not
     required with snapshot False: the measures read it of the last window
     only). A BadInput naming path and the column if one is missing or not
     finite."""
     out = {}
     for k, v in d.items():
-        m = re.match(r"f_(lock|disp)\w*\[([1-6])\]$", k)
-        out[(LOCKIN if m.group(1) == "lock" else DISPLACEMENT)[int(m.group(2)) - 1]
-            if m else SNAPSHOT.get(k, k)] = v
+        m = re.match(r"f_lock\w*\[([1-9]|1[0-2])\]$", k)
+        out[(LOCKIN + DISPLACEMENT)[int(m.group(1)) - 1] if m else SNAPSHOT.get(k, k)] = v
     for k in COLUMNS if snapshot else tuple(c for c in COLUMNS if c not in SNAPSHOT.values()):
         if k not in out:
             raise BadInput("%s: no column %s (in.drive's window dumps have %s)"

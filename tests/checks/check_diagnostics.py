@@ -134,16 +134,44 @@ def check_contacts():
 
 
 def check_lockin():
-    for every, n1 in ((1, 1500), (7, 1503)):
-        lockin_restart_np2(every, n1)
+    every_step = lockin_restart_np2(1, 1500, "accel")
+    lockin_restart_np2(7, 1503, "accel")
+    sparse = lockin_restart_np2(10, 1505, "displace")
+    with tempfile.TemporaryDirectory() as tmp:
+        dc.run("lockin_scene.lmp", tmp, 1, inputs=inputs, every=1, signal="displace",
+               result="dense.dump")
+        _, dense = dc.read_dump(tmp + "/dense.dump")
+    # the acceleration from the displacement sampled every 10 steps against
+    # every step: within 1e-5 of the largest amplitude. Against the
+    # acceleration sampled every step: that fit weighs the window's first
+    # sample fully and its end not at all (rectangle rule), a bias of order
+    # dt/T of the accelerations (3000 steps here: 3.3e-4) that halves with
+    # each doubling of the window (doc/fix_lockin.rst); within 5 dt/T
+    sampling = lockin_difference(sparse, dense)
+    rectangle = lockin_difference(sparse, every_step)
+    print("lockin displace every 10 vs every step: %.2g of the largest amplitude; vs accel "
+          "every step %.2g (5 dt/T = %.2g)" % (sampling, rectangle, 5 / 3000))
+    assert sampling < 1e-5, "the displacement sampled every 10 steps is not the dense one"
+    assert rectangle < 5 / 3000, "the acceleration from the displacement is not the sampled one"
 
 
-def lockin_restart_np2(every, n1):
+def lockin_difference(a, b):
+    """largest |A e^{i phi} - B e^{i phi_B}| of the x and y maps (dump
+    columns 3-6), over the largest amplitude of b"""
+    worst = 0.0
+    for amp, phase in ((2, 3), (4, 5)):
+        za = a[:, amp] * np.exp(1j * a[:, phase])
+        zb = b[:, amp] * np.exp(1j * b[:, phase])
+        worst = max(worst, float(np.max(np.abs(za - zb)) / np.max(np.abs(zb))))
+    return worst
+
+
+def lockin_restart_np2(every, n1, signal):
     """run, restart after n1 steps and continue, np 2; sampled every EVERY
-    steps (n1 = 1503, between two samples of every 7)"""
+    steps (n1 = 1503, between two samples of every 7); the full run's dump"""
     with tempfile.TemporaryDirectory() as tmp:
         run = lambda np_=1, **kw: dc.run("lockin_scene.lmp", tmp, np_, inputs=inputs,
-                                         every=every, n1=n1, n2=3000 - n1, **kw)
+                                         every=every, n1=n1, n2=3000 - n1, signal=signal, **kw)
         run(phase="full", result="full.dump")
         run(phase="first", result="first.dump")
         run(phase="second", result="second.dump")
@@ -167,10 +195,10 @@ def lockin_restart_np2(every, n1):
     wall = x < 0.75e-3
     inner = ~wall & (x < x.max() - 0.75e-3)    # the right wall does not move in x
     wall_err = float(np.max(np.abs(amp_x[wall] / (0.5 * 9.81) - 1)))
-    print("lockin every %d: %d atoms; restart after %d steps max scaled diff %.3g, np2 vs serial "
-          "%.3g; left wall amp_x / 0.5 g - 1 = %.2g, |phase| - pi = %.2g; interior amp_x "
+    print("lockin %s every %d: %d atoms; restart after %d steps max scaled diff %.3g, np2 vs "
+          "serial %.3g; left wall amp_x / 0.5 g - 1 = %.2g, |phase| - pi = %.2g; interior amp_x "
           "%.3g..%.3g m/s^2"
-          % (every, len(full), n1, restart, parallel, wall_err,
+          % (signal, every, len(full), n1, restart, parallel, wall_err,
              float(np.max(np.abs(np.abs(phase_x[wall]) - np.pi))),
              amp_x[inner].min(), amp_x[inner].max()))
     assert float(np.abs(first[:, 2:]).max()) > 0, "first half committed no cycle"
@@ -178,6 +206,7 @@ def lockin_restart_np2(every, n1):
     assert parallel < 1e-12, "np 2 lock-in differs from serial beyond round-off"
     assert wall_err < 1e-12 and np.all(np.abs(np.abs(phase_x[wall]) - np.pi) < 1e-9)
     assert amp_x[inner].min() > 0
+    return full
 
 
 {"front": check_front, "contacts": check_contacts, "lockin": check_lockin}[mode]()

@@ -180,7 +180,7 @@ def check_maps(out, scratch):
 
     # bad input, each in a copy of the run's directory
     dump = "drive_mono_16x8_g9.81.dump"
-    cases = [("missing column", lambda t: t.replace("f_displast[6]", "f_other[6]"),
+    cases = [("missing column", lambda t: t.replace("f_locklast[12]", "f_other[12]"),
               r"drive_mono_16x8_g9.81.dump: no column uy_mean"),
              ("NaN", lambda t: "\n".join(_nan_in(t.split("\n"), "f_locklast[2]")),
               r"drive_mono_16x8_g9.81.dump: column ax_phase is not finite for 1 beads"),
