@@ -17,6 +17,7 @@
 
 #include "fix_wall_drive.h"
 #include "pair_hertz_lattice.h"
+#include "hertz_kernel.h"
 #include "stability_kernel.h"
 
 #include "atom.h"
@@ -193,12 +194,10 @@ void FixEnergyLedger::sample(bool at_setup)
 
   // ghosts at the corrected positions and velocities of this step
   comm->forward_comm();
-  PairHertzLattice::ContactSummary s;
   std::vector<double> force_local(nd), force_all(nd);
-  pair->contact_summary(s, drive_bits, drive_dims, force_local.data());
-  const double sums[3] = {s.elastic, s.dissipation_n, s.dissipation_s};
+  const std::array<double, 3> sums = bond_sums(force_local.data());
   double sums_all[3];
-  MPI_Allreduce(sums, sums_all, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(sums.data(), sums_all, 3, MPI_DOUBLE, MPI_SUM, world);
   if (nd) MPI_Allreduce(force_local.data(), force_all.data(), nd, MPI_DOUBLE, MPI_SUM, world);
   const double elastic = sums_all[0];
   if (any_jump) jump_elastic += elastic;
@@ -275,11 +274,44 @@ double FixEnergyLedger::jump_work(const std::vector<double> &jumps)
 
 double FixEnergyLedger::elastic_energy()
 {
-  PairHertzLattice::ContactSummary s;
-  pair->contact_summary(s, {}, {}, nullptr);
+  std::vector<double> force(drive_bits.size());
+  const double local = bond_sums(force.data())[0];
   double all;
-  MPI_Allreduce(&s.elastic, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
+}
+
+/* ----------------------------------------------------------------------
+   this proc's elastic energy and normal and tangential dissipation rates
+   of the bonds, each bond counted once over all procs (by the owner of
+   its lower ID), and in force[k] the pair force on drive k's atoms along
+   its component
+------------------------------------------------------------------------- */
+
+std::array<double, 3> FixEnergyLedger::bond_sums(double *force) const
+{
+  std::array<double, 3> sums = {0.0, 0.0, 0.0};
+  for (size_t k = 0; k < drive_bits.size(); ++k) force[k] = 0.0;
+  double **v = atom->v;
+  const tagint *tag = atom->tag;
+  const int *mask = atom->mask;
+  pair->for_each_contact([&](const PairHertzLattice::Contact &c) {
+    if (tag[c.i] > c.jtag) return;
+    const int i = c.i, j = c.j;
+    const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+    double fij[3];
+    granwave::hertz_contact<true>(c.del, c.rsq, c.radsum, c.law.g, c.law.cn, c.law.cs, vij, fij);
+    const double vn = (c.del[0] * vij[0] + c.del[1] * vij[1] + c.del[2] * vij[2]) / c.r;
+    const double vt_sq = vij[0] * vij[0] + vij[1] * vij[1] + vij[2] * vij[2] - vn * vn;
+    sums[0] += granwave::hertz_energy(c.law.g, c.d);
+    sums[1] += c.law.cn * vn * vn;
+    sums[2] += c.law.cs * std::max(vt_sq, 0.0);
+    for (size_t m = 0; m < drive_bits.size(); ++m) {
+      if (mask[i] & drive_bits[m]) force[m] += fij[drive_dims[m]];
+      if (mask[j] & drive_bits[m]) force[m] -= fij[drive_dims[m]];
+    }
+  });
+  return sums;
 }
 
 /* ----------------------------------------------------------------------

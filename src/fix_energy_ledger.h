@@ -64,6 +64,7 @@ class FixEnergyLedger : public Fix {
 
   void sample(bool at_setup);
   double elastic_energy();
+  std::array<double, 3> bond_sums(double *force) const;
   double gravity_energy() const;
   double kinetic_energy() const;
   double jump_work(const std::vector<double> &jumps);

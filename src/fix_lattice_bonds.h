@@ -2,7 +2,7 @@
    granwave: the frozen bond topology of pair_style hertz/lattice, its one
    owner. Internal fix, created by the pair style. It freezes the bonds
    (partner atom IDs per atom), checks for contacts outside them, and is
-   the one way to visit a bead's bonds (pair, contact summary, compute
+   the one way to visit a bead's bonds (pair, its for_each_contact, compute
    contact/local). The partner lists migrate with their atoms, follow atom
    sorting and are written to restart files, like fix NEIGH_HISTORY does
    for pair granular.

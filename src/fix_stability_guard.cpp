@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    granwave: fix stability/guard
 
-   Advice: from the loaded contacts (pair hertz/lattice contact_summary),
+   Advice: from the loaded contacts (pair hertz/lattice for_each_contact),
    omega_max and gamma_max are bounded per atom (Gershgorin, see
    stability_kernel.h) and dt_stable = 1/(omega_max/C_omega +
    gamma_max/C_gamma) with the integrator's measured C's (Gear-5 if a fix
@@ -16,6 +16,7 @@
 #include "fix_energy_ledger.h"
 #include "fix_gear5.h"
 #include "fix_lookup.h"
+#include "hertz_kernel.h"
 #include "pair_hertz_lattice.h"
 
 #include "atom.h"
@@ -183,20 +184,51 @@ void FixStabilityGuard::end_of_step()
 
 void FixStabilityGuard::assess()
 {
-  PairHertzLattice::ContactSummary s;
-  pair->contact_summary(s, {}, {}, nullptr);
+  // the Gershgorin bounds of the linearised lattice (stability_kernel.h):
+  // per atom the sums over its bonds, then their maxima; the largest
+  // contact frequency and relative overlap
+  double omega_sq = 0.0, gamma = 0.0, omega_contact_local = 0.0, overlap = 0.0;
+  tagint overlap_local[2] = {0, 0};
+  const double *rmass = atom->rmass;
+  const tagint *tag = atom->tag;
+  const double *radius = atom->radius;
+  int current = -1;
+  double ksum = 0.0, csum = 0.0;
+  auto end_of_atom = [&]() {
+    omega_sq = std::max(omega_sq, ksum);
+    gamma = std::max(gamma, csum);
+    ksum = csum = 0.0;
+  };
+  pair->for_each_contact([&](const PairHertzLattice::Contact &c) {
+    if (c.i != current) {
+      end_of_atom();
+      current = c.i;
+    }
+    const double k = granwave::hertz_tangent_stiffness(c.law.g, c.d);
+    const double w = granwave::gershgorin_weight(rmass[c.i], rmass[c.j]);
+    ksum += k * w;
+    csum += std::max(c.law.cn, c.law.cs) * w;
+    omega_contact_local = std::max(omega_contact_local, std::sqrt(k / c.law.meff));
+    const double frac = c.d / std::min(radius[c.i], radius[c.j]);
+    if (frac > overlap) {
+      overlap = frac;
+      overlap_local[0] = std::min(tag[c.i], c.jtag);
+      overlap_local[1] = std::max(tag[c.i], c.jtag);
+    }
+  });
+  end_of_atom();
 
   struct {
     double value;
     int rank;
-  } local = {s.overlap, comm->me}, worst;
+  } local = {overlap, comm->me}, worst;
   MPI_Allreduce(&local, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  tagint tags[2] = {s.overlap_tags[0], s.overlap_tags[1]};
+  tagint tags[2] = {overlap_local[0], overlap_local[1]};
   MPI_Bcast(tags, 2, MPI_LMP_TAGINT, worst.rank, world);
   overlap_tags[0] = tags[0];
   overlap_tags[1] = tags[1];
 
-  const double maxes[3] = {s.omega_sq, s.gamma, s.omega_contact};
+  const double maxes[3] = {omega_sq, gamma, omega_contact_local};
   double all[3];
   MPI_Allreduce(maxes, all, 3, MPI_DOUBLE, MPI_MAX, world);
   omega_contact = all[2];

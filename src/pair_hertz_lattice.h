@@ -15,9 +15,11 @@ PairStyle(hertz/lattice,PairHertzLattice);
 #include "atom.h"
 #include "pair.h"
 
+#include "fix_lattice_bonds.h"
 #include "hertz_bonds.h"
 #include "hertz_kernel.h"
 
+#include <cmath>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -51,25 +53,40 @@ class PairHertzLattice : public Pair {
   // the frozen topology (created at init_style)
   class FixLatticeBonds *topology() const { return fix_bonds; }
 
-  // State of the contacts of this proc's atoms, for the energy ledger and
-  // the stability guard (src/pair_hertz_lattice_contacts.cpp). Sums count
-  // each bond once over all procs; maxima are over this proc's atoms. The
-  // caller reduces across procs, and refreshes ghosts (comm->forward_comm)
-  // if x or v changed since the forces were computed.
-  struct ContactSummary {
-    double elastic;          // sum of (2/5) g d^2.5
-    double dissipation_n;    // normal dissipation rate, sum gamma_n m_eff (u.vij)^2
-    double dissipation_s;    // tangential, sum gamma_s m_eff |vij - (u.vij) u|^2
-    double omega_sq;         // Gershgorin bound of omega_max^2 (stability_kernel.h)
-    double gamma;            // Gershgorin bound of the largest damping rate
-    double omega_contact;    // largest sqrt(k / m_eff) of one loaded contact
-    double overlap;          // largest d / min(Ri, Rj)
-    tagint overlap_tags[2];  // the pair with that overlap
+  // A loaded bond as for_each_contact shows it: owned atom i and partner j
+  // (owned or ghost), del = xi - xj, rsq = |del|^2, r = |del|, radsum =
+  // Ri + Rj, overlap d = radsum - r > 0, and the bond's force law
+  struct Contact {
+    int i, j;
+    tagint jtag;
+    double del[3];
+    double rsq, r, radsum, d;
+    granwave::BondLaw law;
   };
-  // drive_bits/drive_dims: groups and components of prescribed motion; for
-  // each, drive_force[k] gets the pair force summed over its atoms
-  void contact_summary(ContactSummary &, const std::vector<int> &drive_bits,
-                       const std::vector<int> &drive_dims, double *drive_force) const;
+  // visit(c) for every loaded bond of every owned atom, in the topology's
+  // order (an atom's bonds together), from each end the bond has on this
+  // proc; bonds whose beads do not touch are skipped. The caller refreshes
+  // ghosts (comm->forward_comm) if x changed since the forces were computed.
+  template <class Visit> void for_each_contact(Visit visit) const
+  {
+    if (!fix_bonds || !fix_bonds->built) return;
+    double **x = atom->x;
+    const double *radius = atom->radius;
+    fix_bonds->for_each_partner([&](int i, int j, tagint jtag) {
+      Contact c;
+      c.i = i;
+      c.j = j;
+      c.jtag = jtag;
+      for (int k = 0; k < 3; ++k) c.del[k] = x[i][k] - x[j][k];
+      c.rsq = c.del[0] * c.del[0] + c.del[1] * c.del[1] + c.del[2] * c.del[2];
+      c.radsum = radius[i] + radius[j];
+      if (c.rsq >= c.radsum * c.radsum) return;
+      c.r = std::sqrt(c.rsq);
+      c.d = c.radsum - c.r;
+      c.law = bond_law(i, j);
+      visit(c);
+    });
+  }
 
  protected:
   double tolerance;    // bond if r < (1 + tolerance) (Ri + Rj) at set-up
