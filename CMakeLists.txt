@@ -82,24 +82,30 @@ endforeach()
 message(STATUS "granwave: LAMMPS ${GRANWAVE_LAMMPS_VERSION_STRING} (${LAMMPS_DIR}): own fmt "
         "${_has_FMT}, exceptions ${_has_EXCEPTIONS_H}, command.h ${_has_COMMAND_H}")
 
-# The styles, compiled once and shared by the plugin and the launcher.
+# The styles, compiled once and shared by the plugin and the launcher (src/:
+# styles and kernels; src/plugin/: the plugin entry and the registration of
+# the styles; src/launcher/: lmp_granwave; src/compat/: shims for LAMMPS
+# versions).
 file(GLOB GRANWAVE_STYLE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/pair_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/fix_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/compute_*.cpp)
 add_library(granwave_styles OBJECT
   ${GRANWAVE_STYLE_SOURCES}
-  src/granwave_register.cpp
+  src/plugin/granwave_register.cpp
   src/lattice_state.cpp)
 target_include_directories(granwave_styles PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plugin
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/launcher
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/compat
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(granwave_styles PUBLIC
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS> ${GRANWAVE_LAMMPS_DEFINITIONS})
 target_link_libraries(granwave_styles PUBLIC MPI::MPI_CXX Eigen3::Eigen)
 if(NOT GRANWAVE_LAMMPS_FMT)
-  target_sources(granwave_styles PRIVATE src/lammps_fmt_compat.cpp)
-  target_compile_options(granwave_styles PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/src/lammps_fmt_compat.h)
+  target_sources(granwave_styles PRIVATE src/compat/lammps_fmt_compat.cpp)
+  target_compile_options(granwave_styles PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/src/compat/lammps_fmt_compat.h)
   target_link_libraries(granwave_styles PUBLIC fmt::fmt)
 endif()
 
@@ -122,13 +128,13 @@ endif()
 # the host process provides it.
 # (its second entry point, granwave_register_styles, enters the styles into
 # a LAMMPS instance without PLUGIN, e.g. from Python: launcher_plugin.cpp)
-add_library(granwaveplugin MODULE src/granwave_plugin.cpp src/launcher_plugin.cpp
+add_library(granwaveplugin MODULE src/plugin/granwave_plugin.cpp src/launcher/launcher_plugin.cpp
             ${GRANWAVE_OBJECTS})
 target_link_libraries(granwaveplugin PRIVATE granwave_styles ${CMAKE_DL_LIBS})
 set_target_properties(granwaveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Launcher: Debian's lmp plus granwave's styles and a `plugin` command.
-add_executable(lmp_granwave src/lmp_granwave.cpp src/launcher_plugin.cpp ${GRANWAVE_OBJECTS})
+add_executable(lmp_granwave src/launcher/lmp_granwave.cpp src/launcher/launcher_plugin.cpp ${GRANWAVE_OBJECTS})
 target_link_libraries(lmp_granwave PRIVATE granwave_styles LAMMPS::lammps ${CMAKE_DL_LIBS})
 
 enable_testing()

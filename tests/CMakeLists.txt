@@ -42,7 +42,7 @@ endfunction()
 
 # In-process LAMMPS tests (lammps/NAME.cpp, with lammps_fixture.h): every
 # style registered.
-add_library(granwave_testlib OBJECT lammps/lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/launcher_plugin.cpp)
+add_library(granwave_testlib OBJECT lammps/lammps_fixture.cpp ${PROJECT_SOURCE_DIR}/src/launcher/launcher_plugin.cpp)
 target_include_directories(granwave_testlib PUBLIC lammps)
 target_link_libraries(granwave_testlib PUBLIC granwave_styles LAMMPS::lammps GTest::gtest
                       ${CMAKE_DL_LIBS})
