@@ -3,7 +3,6 @@
 granwave_kernel_test(test_hertz_kernel)
 granwave_kernel_test(test_hertz_bonds)
 granwave_kernel_test(test_cell_list)
-granwave_kernel_test(test_linear_lattice)
 if(TARGET granwave_avx2)
   target_link_libraries(test_hertz_bonds PRIVATE granwave_avx2)
 endif()

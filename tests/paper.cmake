@@ -83,3 +83,19 @@ add_test(NAME tools_bad_input COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/che
 # the tools' parameters come from the decks (in.params, in.packing, in.drive).
 add_test(NAME tools_params_from_decks COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_params.py
          ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/inputs)
+
+# inputs/in.dispersion + tools/dispersion.py: the periodic triangular
+# lattice's branches against the analytic ones, serial and np 2, and a
+# gravity packing's against its bands' stiffnesses; bad input.
+granwave_deck_check(dispersion check_dispersion.py ${PROJECT_SOURCE_DIR}/inputs
+                    ${PROJECT_SOURCE_DIR}/tools)
+granwave_error_cases(dispersion_bad ../../inputs/in.dispersion
+    "nx|NX a multiple of 3 .* not NX = 25, NY = 24|NX=25"
+    "ny|NY even .* not NX = 24, NY = 5|NY=5"
+    "overlap|needs 0 < overlap < D = 1.0e-3, not 0|overlap=0"
+    "scene|scene must be lattice or packing, not box|scene=box"
+    "seed_zero|in.dispersion needs whole seed >= 1.*not seed 0,|seed=0")
+# tools/dispersion.py --bonds (a packing between walls, bands of rows) on
+# planted waves (no LAMMPS run).
+add_test(NAME dispersion_packing_tool COMMAND ${PYTHON3}
+         ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_dispersion_packing.py ${PROJECT_SOURCE_DIR}/tools)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Extreme cases of issue 4 that must run correctly (physics checked):
+"""Extreme cases that must run correctly (physics checked):
 - Y = 1e12 Pa: a head-on collision started at its turning point, time step
   = fix stability/guard's dt_accurate, separates at Hertz's speed (restitution
   1 to 1e-4) and with the same relative error as at Y = 1e8 Pa;

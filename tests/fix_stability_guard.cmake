@@ -1,10 +1,7 @@
-# Stability limits behind the time-step advisor, energy ledger and guards.
+# fix stability/guard: the stability limits behind its time-step advice
+# (test_stability_kernel, also the ledger's trapezoidal rule); runs that go
+# bad stop with an ERROR naming step, atom, cause
 granwave_kernel_test(test_stability_kernel)
-
-# fix energy/ledger: balance residual, step work, restart, MPI
-granwave_deck_check(fix_energy_ledger check_energy_ledger.py ${PROJECT_SOURCE_DIR}/inputs)
-
-# fix stability/guard: runs that go bad stop with an ERROR naming step, atom, cause
 granwave_error_cases(stability_guard stability_guard.lmp
     "dt_beyond_limit|energy grows without a source at step 10: .* fastest atom [0-9]+; likely cause: time step 8e-06 too large|dt=8e-6"
     "overlap_dt_beyond_limit|overlap of atoms [0-9]+ and [0-9]+ is 0.1[0-9]* of the smaller radius \\(limit 0.1\\) at step 14; likely cause: time step 8e-06|dt=8e-6|every=1|guardargs=overlap 0.1|Y=1e8"
@@ -16,11 +13,3 @@ granwave_error_cases(stability_guard stability_guard.lmp
     "no_such_ledger|fix ID nosuch does not exist|guardargs=energy nosuch 0.1"
     "bad_every|N 0: must be > 0|every=0")
 granwave_deck_check(fix_stability_guard check_stability_guard.py ${PROJECT_SOURCE_DIR}/inputs)
-
-# Extreme cases: Y = 1e12 Pa, zero gravity, open gaps, single row / column,
-# one atom, empty groups (physics checked) ...
-granwave_deck_check(extreme_cases check_extreme.py ${PROJECT_SOURCE_DIR}/inputs)
-# ... and the ones that must stop with a clear ERROR
-granwave_error_cases(extreme extreme.lmp
-    "atoms_leaving_box|Lost atoms: original 2 current|case=lost"
-    "nonfinite_velocity|non-finite position or velocity of atom 2 at step 0|case=nonfinite")

@@ -1,60 +1,22 @@
-// The in-situ diagnostics in LAMMPS, on any number of ranks: fix lockin on
-// prescribed accelerations and displacements, compute wave/front's rows and tie-break,
-// compute contact/local on a uniformly compressed triangular lattice.
+// fix lockin in LAMMPS, on any number of ranks: prescribed accelerations
+// (every step and every N steps), the prescribed acceleration of a driven
+// wall, and the window mean of a prescribed displacement.
 
 #include "lammps_fixture.h"
-
-#include "compute.h"
-#include "fix.h"
-#include "hertz_kernel.h"
-#include "modify.h"
-
-#include <mpi.h>
+#include "triangular_lattice.h"
 
 #include <cmath>
-#include <map>
 #include <string>
 #include <vector>
 
-using LAMMPS_NS::Compute;
-using LAMMPS_NS::Fix;
+using granwave_test::LATTICE;
+using granwave_test::NX;
+using granwave_test::NY;
 using granwave_test::evaluate;
+using granwave_test::find_fix;
 using granwave_test::gather;
 
 namespace {
-
-// NX x NY triangular lattice of 1 mm spheres laid out as inputs/in.packing
-// (NX beads per row, odd rows shifted by D/2), lattice constant ${a}
-const char *const LATTICE = R"(
-units si
-dimension 2
-boundary f f p
-atom_style sphere
-atom_modify map array sort 0 0
-comm_modify vel yes
-variable a index 0.001
-lattice hex ${a}
-region box block -2 10 -1 4 -0.5 0.5
-region pack block -0.1 7.6 -0.1 1.9 -0.5 0.5
-create_box 1 box
-create_atoms 1 region pack
-reset_atom_ids sort yes
-set group all diameter 0.001
-set group all density 2500
-timestep 3e-5
-)";
-
-constexpr int NX = 8, NY = 4;
-
-Fix *find_fix(LAMMPS_NS::LAMMPS *lmp, const char *id)
-{
-  return lmp->modify->fix[lmp->modify->find_fix(id)];
-}
-
-Compute *find_compute(LAMMPS_NS::LAMMPS *lmp, const char *id)
-{
-  return lmp->modify->compute[lmp->modify->find_compute(id)];
-}
 
 double wrap(double phase)
 {
@@ -178,74 +140,4 @@ TEST_F(LammpsTest, LockinOfADisplacementGivesItsWindowMean)
     EXPECT_NEAR(r[4], 2e-7 * id, 1e-17 * id);
     EXPECT_NEAR(r[5], -3e-7, 1e-17);
   }
-}
-
-TEST_F(LammpsTest, WaveFrontRowsAndDeterministicTieBreak)
-{
-  // rows compressed by 3 % more towards the bottom, as under gravity
-  run(LATTICE);
-  run("variable dy atom -0.03*y*(2e-3-y)/2e-3\n"
-      "displace_atoms all move 0 v_dy 0 units box\n"
-      "pair_style hertz/lattice\n"
-      "pair_coeff * * 1e8 0 0\n"
-      "compute pe all pe/atom pair\n"
-      "compute front all wave/front c_pe\n"
-      "fix nve all nve\n"
-      "thermo_style custom step c_front[1] c_front[4]\n"
-      "run 0");
-  Compute *front = find_compute(lmp, "front");
-  ASSERT_EQ(front->size_vector, NY);
-  // at rest every energy is 0 relative to the static one: the lowest ID wins
-  const auto x = gather(lmp, "x");
-  std::map<int, double> lowest_id_x;
-  for (int k = static_cast<int>(x.size() / 3) - 1; k >= 0; k--)
-    lowest_id_x[static_cast<int>(std::lround(x[3 * k + 1] / (0.5 * std::sqrt(3.0) * 1e-3)))] =
-        x[3 * k];
-  for (int r = 0; r < NY; r++) EXPECT_EQ(front->vector[r], lowest_id_x[r]) << "row " << r;
-
-  // one moving atom per row, the one of highest ID, is the front
-  std::map<int, int> highest_id;
-  for (int k = 0; k < static_cast<int>(x.size() / 3); k++)
-    highest_id[static_cast<int>(std::lround(x[3 * k + 1] / (0.5 * std::sqrt(3.0) * 1e-3)))] =
-        k + 1;
-  run(fmt::format("group kick id {} {} {} {}\n", highest_id[0], highest_id[1], highest_id[2],
-                  highest_id[3]) +
-      "velocity kick set 1e-3 0 0 units box\n"
-      "run 0");
-  for (int r = 0; r < NY; r++)
-    EXPECT_EQ(front->vector[r], x[3 * (highest_id[r] - 1)]) << "row " << r;
-}
-
-TEST_F(LammpsTest, ContactLocalOnACompressedLattice)
-{
-  // lattice constant 0.999 D: every bond overlaps by 1e-6 m
-  run("variable a index 0.000999");
-  run(LATTICE);
-  run("pair_style hertz/lattice\n"
-      "pair_coeff * * 1e8 0 0\n"
-      "compute bonds all contact/local\n"
-      "fix nve all nve\n"
-      "run 0");
-  Compute *bonds = find_compute(lmp, "bonds");
-  bonds->compute_local();
-  const double fexpect = granwave::hertz_force(granwave::hertz_stiffness(1e8, 5e-4, 5e-4), 1e-6);
-  // bonds per direction: horizontal NY (NX-1); 60 and 120 degrees together
-  // (NY-1)(2 NX-1), for NY = 4: 23 at 60, 22 at 120
-  int count[3] = {0, 0, 0};
-  double maxerr = 0.0;
-  for (int m = 0; m < bonds->size_local_rows; m++) {
-    const double *row = bonds->array_local[m];
-    EXPECT_LT(row[0], row[1]);
-    maxerr = std::max(maxerr, std::abs(row[2] - 1e-6) / 1e-6);
-    maxerr = std::max(maxerr, std::abs(row[3] - fexpect) / fexpect);
-    const int dir = static_cast<int>(std::lround(row[4] / 60.0));
-    ASSERT_TRUE(dir >= 0 && dir <= 2 && std::abs(row[4] - 60.0 * dir) < 1e-6) << row[4];
-    count[dir]++;
-  }
-  int total[3];
-  MPI_Allreduce(count, total, 3, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  EXPECT_EQ(total[0], NY * (NX - 1));
-  EXPECT_EQ(total[1], 23);
-  EXPECT_EQ(total[2], 22);
-  EXPECT_LT(maxerr, 1e-9);
 }
