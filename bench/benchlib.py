@@ -19,6 +19,14 @@ def mpirun(nproc):
     return pipeline.mpirun(nproc)
 
 
+def lammps(lmp, deck, log, variables, nproc=1, timed=False):
+    """The command line of a bench's LAMMPS run (tools/pipeline.py's
+    lammps_command), under /usr/bin/time -v with TIMED (read by cpu_share
+    and max_rss)."""
+    return pipeline.lammps_command(lmp, deck, log, variables, nproc,
+                                   prefix=["/usr/bin/time", "-v"] if timed else ())
+
+
 def sh(cmd, cwd, log):
     """Run cmd in cwd; on failure print the tail of its log and stop."""
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
@@ -56,12 +64,10 @@ def ensure_scene(lmp, work, nx, ny, disperse, engine="stock"):
     print("making the %d x %d %s equilibrated scene in %s (once)" % (nx, ny, disperse, work),
           flush=True)
     pack = "scene_%dx%d%s.pack" % (nx, ny, tag)
-    common = ["-var", "inputs", INPUTS, "-screen", "none", "-nocite"]
-    sh([lmp, "-in", os.path.join(INPUTS, "in.packing"), "-var", "disperse", disperse, "-var", "NX",
-        str(nx), "-var", "NY", str(ny), "-var", "out", pack, "-log", pack + ".log"] + common, work,
-       pack + ".log")
-    sh([lmp, "-in", os.path.join(INPUTS, "in.equilibrate"), "-var", "in", pack, "-var", "out",
-        scene + ".tmp", "-var", "engine", engine, "-log", pack + ".eq.log"] + common, work,
+    sh(lammps(lmp, os.path.join(INPUTS, "in.packing"), pack + ".log",
+              dict(inputs=INPUTS, disperse=disperse, NX=nx, NY=ny, out=pack)), work, pack + ".log")
+    sh(lammps(lmp, os.path.join(INPUTS, "in.equilibrate"), pack + ".eq.log",
+              dict(inputs=INPUTS, engine=engine, out=scene + ".tmp", **{"in": pack})), work,
        pack + ".eq.log")
     os.rename(scene + ".tmp", scene)
     return scene
@@ -87,12 +93,6 @@ def runs(text):
 def ns(run, seconds):
     """seconds of a run -> ns per atom-step per core"""
     return seconds * run["np"] / (run["steps"] * run["atoms"]) * 1e9
-
-
-def timed(cmd, nproc):
-    """cmd under /usr/bin/time -v (and mpirun for nproc > 1)."""
-    cmd = ["/usr/bin/time", "-v"] + cmd
-    return mpirun(nproc) + cmd if nproc > 1 else cmd
 
 
 def cpu_share(stderr):

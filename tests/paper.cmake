@@ -99,3 +99,7 @@ granwave_error_cases(dispersion_bad ../../inputs/in.dispersion
 # planted waves (no LAMMPS run).
 add_test(NAME dispersion_packing_tool COMMAND ${PYTHON3}
          ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_dispersion_packing.py ${PROJECT_SOURCE_DIR}/tools)
+
+# every command of tools/ and bench/ answers --help (exit 0, a description)
+add_test(NAME commands_help COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_help.py
+         ${PROJECT_SOURCE_DIR})

@@ -40,6 +40,19 @@ def mpirun(np_):
     """The command prefix of an NP-rank run."""
     return shlex.split(os.environ.get("GRANWAVE_MPIRUN", MPIRUN)) + ["-np", str(np_)]
 
+
+def lammps_command(lmp, deck, log, variables=(), np_=1, prefix=(), screen=False):
+    """The one command line of the project's LAMMPS runs (tools, benches,
+    deck tests): mpirun() for np_ > 1, then PREFIX (e.g. /usr/bin/time -v),
+    the launcher LMP on DECK with its log LOG, no citation reminder, no
+    screen output unless SCREEN, and -var NAME VALUE for each item of
+    VARIABLES (a dict), in order."""
+    cmd = (mpirun(np_) if np_ > 1 else []) + list(prefix)
+    cmd += [lmp, "-in", deck, "-log", log, "-nocite"] + ([] if screen else ["-screen", "none"])
+    for key, value in dict(variables).items():
+        cmd += ["-var", key, str(value)]
+    return cmd
+
 G = inputs_params("in.params")["g"]
 # window: cycles of each lock-in window of the drive (inputs/in.drive);
 # g2: Fig. 3's second gravity in g, the paper's 4 where the packing stands:
@@ -252,15 +265,11 @@ class Runner:
                 and os.path.exists(os.path.join(self.outdir, task.resume)))
 
     def command(self, task, resume=False):
-        cmd = mpirun(self.np) if self.np > 1 else []
-        cmd += [self.lmp, "-in", os.path.join(self.inputs, task.deck), "-nocite",
-                "-screen", "none", "-log", self.log(task), "-var", "inputs", self.inputs]
-        variables = dict(dict(engine="granwave"), **task.variables)
+        variables = dict(dict(inputs=self.inputs, engine="granwave"), **task.variables)
         if resume:
             variables.update({"in": task.resume, "resume": "yes"})
-        for key, value in variables.items():
-            cmd += ["-var", key, str(value)]
-        return cmd
+        return lammps_command(self.lmp, os.path.join(self.inputs, task.deck), self.log(task),
+                              variables, self.np)
 
     def log(self, task):
         return os.path.join(self.outdir, "logs", task.name + ".log")

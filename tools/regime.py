@@ -44,11 +44,10 @@ AMPLITUDES = "1e-6,1e-5,1e-4,1e-3,0.003,0.01,0.02,0.04"
 
 def lammps(lmp, np_, deck, cwd, log, **variables):
     """Run inputs/DECK in CWD (log file LOG) with -var NAME VALUE each; its screen output."""
-    cmd = [] if np_ == 1 else pipeline.mpirun(np_)
-    cmd += [lmp, "-in", os.path.join(ROOT, "inputs", deck), "-log", log, "-var", "inputs",
-            os.path.join(ROOT, "inputs"), "-var", "engine", "granwave", "-nocite"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
+    inputs = os.path.join(ROOT, "inputs")
+    cmd = pipeline.lammps_command(lmp, os.path.join(inputs, deck), log,
+                                  dict(dict(inputs=inputs, engine="granwave"), **variables), np_,
+                                  screen=True)
     out = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
     if out.returncode:
         sys.exit("ERROR: %s failed:\n%s" % (" ".join(cmd), out.stdout[-3000:]))

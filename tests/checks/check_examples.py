@@ -10,15 +10,25 @@ usage: check_examples.py LMP EXAMPLES_DIR [--write]   (--write: make the
 excerpts anew from serial runs, to commit after a deliberate change)"""
 import os
 import re
-import shlex
 import subprocess
 import sys
 import tempfile
 
-RUNS = [("pulse2d", "in.pulse2d", [], "log.pulse2d"),
-        ("drive2d", "in.drive2d", [], "log.drive2d"),
-        ("fcc3d", "in.fcc3d", [], "log.fcc3d.step"),
-        ("fcc3d", "in.fcc3d", ["-var", "drive", "sine"], "log.fcc3d.sine")]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "tools"))
+import pipeline  # noqa: E402  (the one LAMMPS command line; GRANWAVE_MPIRUN its mpirun)
+
+RUNS = [("pulse2d", "in.pulse2d", {}, "log.pulse2d"),
+        ("drive2d", "in.drive2d", {}, "log.drive2d"),
+        ("fcc3d", "in.fcc3d", {}, "log.fcc3d.step"),
+        ("fcc3d", "in.fcc3d", {"drive": "sine"}, "log.fcc3d.sine")]
+
+
+def shown(variables):
+    """the -var arguments of a run, as typed"""
+    return " ".join("-var %s %s" % kv for kv in variables.items())
+
+
 NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
 
@@ -59,18 +69,15 @@ def same(want, got, rtol):
 def main():
     lmp, examples = sys.argv[1], sys.argv[2]
     write = "--write" in sys.argv[3:]
-    mpirun = shlex.split(os.environ.get("GRANWAVE_MPIRUN", "mpirun"))
     bad = 0
     for folder, deck, variables, expected in RUNS:
         for np_ in ((1,) if write else (1, 2)):
             with tempfile.TemporaryDirectory() as tmp:
-                cmd = [lmp, "-in", os.path.join(examples, folder, deck), "-log", "log.lammps",
-                       "-screen", "none"] + variables
-                if np_ > 1:
-                    cmd = mpirun + ["-np", str(np_)] + cmd
+                cmd = pipeline.lammps_command(lmp, os.path.join(examples, folder, deck),
+                                              "log.lammps", variables, np_)
                 proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
                 if proc.returncode != 0:
-                    print("FAIL %s %s np %d: exit %d\n%s" % (folder, " ".join(variables), np_,
+                    print("FAIL %s %s np %d: exit %d\n%s" % (folder, shown(variables), np_,
                                                              proc.returncode, proc.stderr[-800:]))
                     bad += 1
                     continue
@@ -78,29 +85,28 @@ def main():
             path = os.path.join(examples, folder, expected)
             if write:
                 with open(path, "w") as f:
-                    f.write("# expected excerpt of: lmp -in %s %s\n" % (deck, " ".join(variables)))
+                    f.write("# expected excerpt of: lmp -in %s %s\n" % (deck, shown(variables)))
                     f.write("\n".join(got) + "\n")
                 print("wrote", path)
                 continue
             want = [line for line in open(path).read().splitlines() if not line.startswith("#")]
             why = same(want, got, 1e-9 if np_ == 1 else 1e-7)
-            print("%s %s %s np %d: %s" % ("FAIL" if why else "ok  ", folder, " ".join(variables),
+            print("%s %s %s np %d: %s" % ("FAIL" if why else "ok  ", folder, shown(variables),
                                           np_, why or "as expected"))
             bad += why is not None
     # the drives' parameters on the command line: another frequency runs
     # its cycles, 2 of start-up and the rest locked in
     for folder, deck, variables, line in (
-            ("drive2d", "in.drive2d", ["-var", "freq", "3000"], "lock-in over 4 cycles"),
-            ("fcc3d", "in.fcc3d", ["-var", "drive", "sine", "-var", "freq", "3000", "-var",
-                                   "cycles", "5"], "t = 0.001667")):
+            ("drive2d", "in.drive2d", {"freq": 3000}, "lock-in over 4 cycles"),
+            ("fcc3d", "in.fcc3d", {"drive": "sine", "freq": 3000, "cycles": 5}, "t = 0.001667")):
         with tempfile.TemporaryDirectory() as tmp:
-            proc = subprocess.run([lmp, "-in", os.path.join(examples, folder, deck), "-log",
-                                   "log.lammps", "-screen", "none"] + variables, cwd=tmp,
-                                  capture_output=True, text=True)
+            proc = subprocess.run(pipeline.lammps_command(lmp, os.path.join(examples, folder, deck),
+                                                          "log.lammps", variables),
+                                  cwd=tmp, capture_output=True, text=True)
             text = open(os.path.join(tmp, "log.lammps")).read()
         why = None if proc.returncode == 0 and line in text else "exit %d, no %r" % (
             proc.returncode, line)
-        print("%s %s %s: %s" % ("FAIL" if why else "ok  ", folder, " ".join(variables),
+        print("%s %s %s: %s" % ("FAIL" if why else "ok  ", folder, shown(variables),
                                 why or line))
         bad += why is not None
     return 1 if bad else 0

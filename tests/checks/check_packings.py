@@ -6,7 +6,6 @@ ranks, with the same packing to round-off.
 usage: check_packings.py INPUTS_DIR"""
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
@@ -18,15 +17,7 @@ BONDS = NY * (NX - 1) + 2 * (NY - 1) * NX - (NY - 1)     # every lattice neighbo
 
 
 def lmp(deck, cwd, np_, **variables):
-    cmd = [] if np_ == 1 else deckcheck.MPIRUN + ["-np", str(np_)]
-    cmd += [deckcheck.LMP, "-in", deck, "-log", "log.lammps", "-screen", "none", "-nocite",
-            "-var", "inputs", inputs]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
-    log = open(os.path.join(cwd, "log.lammps")).read()
-    assert proc.returncode == 0, "%s failed:\n%s" % (" ".join(cmd), log[-2000:])
-    return log
+    return deckcheck.run(deck, cwd, np_, inputs=inputs, **variables)
 
 
 def build(construction, cwd, np_):

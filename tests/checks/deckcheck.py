@@ -4,7 +4,6 @@ mpirun) in a scratch directory and read its per-atom dumps.
 Configured from the environment that ctest sets (see tests/CMakeLists.txt):
 GRANWAVE_LMP (launcher) and GRANWAVE_MPIRUN (mpirun with its flags)."""
 import os
-import shlex
 import subprocess
 import sys
 
@@ -13,9 +12,9 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import granwave_io  # noqa: E402  (the one dump reader)
+import pipeline  # noqa: E402  (the one LAMMPS command line; GRANWAVE_MPIRUN its mpirun)
 
 LMP = os.environ["GRANWAVE_LMP"]
-MPIRUN = shlex.split(os.environ.get("GRANWAVE_MPIRUN", "mpirun"))
 DECKS = os.path.join(ROOT, "tests", "decks")
 
 
@@ -31,11 +30,7 @@ def run(deck, cwd, np_=1, env=None, **variables):
     """Run DECK (a file in tests/decks) in CWD with -var NAME VALUE for
     each keyword and ENV (a dict) added to the environment; return the log
     text. Fails on a non-zero exit."""
-    cmd = [] if np_ == 1 else MPIRUN + ["-np", str(np_)]
-    cmd += [LMP, "-in", os.path.join(DECKS, deck), "-log", "log.lammps", "-screen", "none",
-            "-nocite"]
-    for name, value in variables.items():
-        cmd += ["-var", name, str(value)]
+    cmd = pipeline.lammps_command(LMP, os.path.join(DECKS, deck), "log.lammps", variables, np_)
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True,
                           env=dict(os.environ, **(env or {})))
     log = open(os.path.join(cwd, "log.lammps")).read() if os.path.exists(
