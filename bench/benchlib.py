@@ -8,19 +8,19 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INPUTS = os.path.join(ROOT, "inputs")
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import pipeline  # noqa: E402  (the tools' MPI launcher)
+sys.path.insert(0, os.path.join(ROOT, "python"))
+from granwave import pipeline  # noqa: E402  (the tools' MPI launcher)
 SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Output", "Other")
 
 
 def mpirun(nproc):
-    """The tools' MPI launcher for nproc ranks (tools/pipeline.py's mpirun:
+    """The tools' MPI launcher for nproc ranks (python/granwave/pipeline.py's mpirun:
     GRANWAVE_MPIRUN, else OpenMPI with the 64 KiB eager limit)."""
     return pipeline.mpirun(nproc)
 
 
 def lammps(lmp, deck, log, variables, nproc=1, timed=False):
-    """The command line of a bench's LAMMPS run (tools/pipeline.py's
+    """The command line of a bench's LAMMPS run (python/granwave/pipeline.py's
     lammps_command), under /usr/bin/time -v with TIMED (read by cpu_share
     and max_rss)."""
     return pipeline.lammps_command(lmp, deck, log, variables, nproc,

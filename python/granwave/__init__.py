@@ -15,18 +15,25 @@ style tables: call register() again after a clear. The plugin must be built
 against the LAMMPS that python3-lammps loads (Debian 12's: build/). With a
 LAMMPS that has PLUGIN, `lmp.command("plugin load granwaveplugin.so")`
 does the same.
+
+The package's other modules are the project's analysis (numpy, no LAMMPS):
+granwave.io (the readers of the decks' outputs), granwave.analysis and
+granwave.drive (the measures of Secs. III and IV), granwave.figures,
+granwave.report and granwave.pipeline (tools/paper), and those of the
+commands of tools/ (front, gaps, linear, modes, regime, dispersion, cli).
 """
 import ctypes
 import os
 
-_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# the checkout this package is in (python/granwave/): its inputs/, build/, doc/
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 _loaded = {}
 
 
 def plugin_path(path=None):
     """The granwaveplugin.so that register() loads."""
     return os.path.abspath(path or os.environ.get("GRANWAVE_PLUGIN")
-                           or os.path.join(_ROOT, "build", "granwaveplugin.so"))
+                           or os.path.join(ROOT, "build", "granwaveplugin.so"))
 
 
 def register(lmp, plugin=None):

@@ -17,7 +17,7 @@ import tempfile
 import numpy as np
 
 import deckcheck as dc
-import analysis  # noqa: E402  (tools/, on the path through deckcheck)
+from granwave import analysis  # noqa: E402  (tools/, on the path through deckcheck)
 
 mode, inputs = sys.argv[1], sys.argv[2]
 

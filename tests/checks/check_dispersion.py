@@ -28,8 +28,8 @@ import numpy as np
 import deckcheck as dc
 
 inputs, tools = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-import dispersion  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(tools)), "python"))
+from granwave import dispersion  # noqa: E402
 
 a, k, m = 1e-3, 2000.0, 1.3e-6
 w0 = np.sqrt(k / m)

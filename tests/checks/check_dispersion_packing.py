@@ -19,8 +19,8 @@ import tempfile
 import numpy as np
 
 tools = sys.argv[1]
-sys.path.insert(0, tools)
-import dispersion  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(tools)), "python"))
+from granwave import dispersion  # noqa: E402
 
 rng = np.random.default_rng(99)
 D, rho, nx, ny, dt, every, nframes = 1e-3, 2500.0, 24, 16, 1e-6, 20, 1024

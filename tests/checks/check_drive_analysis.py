@@ -1,17 +1,18 @@
 #!/usr/bin/python3
-"""The measures and verdict rules of Sec. IV (tools/drive.py) on synthetic
+"""The measures and verdict rules of Sec. IV (python/granwave/drive.py) on synthetic
 lock-in maps of the real geometry: rows of NC beads, odd rows offset by
 D/2, the driven wall (column 0) at 0.5 g, the far wall (last column) held
 in x, the bottom row held in y. Each rule is shown to accept a field with
 its feature planted and to reject the field without it.
 usage: check_drive_analysis.py TOOLS_DIR"""
+import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, sys.argv[1])
-import drive  # noqa: E402
-from drive import AGREES, DISAGREES, UNDECIDED  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[1])), "python"))
+from granwave import drive  # noqa: E402
+from granwave.drive import AGREES, DISAGREES, UNDECIDED  # noqa: E402
 
 D = 1e-3
 NR, NC = 64, 96

@@ -15,8 +15,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "tools"))
-import pipeline  # noqa: E402  (the one LAMMPS command line; GRANWAVE_MPIRUN its mpirun)
+    os.path.abspath(__file__)))), "python"))
+from granwave import pipeline  # noqa: E402  (the one LAMMPS command line; GRANWAVE_MPIRUN its mpirun)
 
 RUNS = [("pulse2d", "in.pulse2d", {}, "log.pulse2d"),
         ("drive2d", "in.drive2d", {}, "log.drive2d"),

@@ -16,8 +16,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import granwave_io  # noqa: E402  (the one dump reader)
+sys.path.insert(0, os.path.join(ROOT, "python"))
+from granwave import io as granwave_io  # noqa: E402  (the one dump reader)
 
 launcher, deck, mpirun = sys.argv[1], sys.argv[2], sys.argv[3:]
 

@@ -18,8 +18,8 @@ import numpy as np
 import deckcheck as dc
 
 inputs, tools = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-import modes  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(tools)), "python"))
+from granwave import modes  # noqa: E402
 
 NMODES, D, RHO = 6, 1e-3, 2500.0
 for disperse in ("mono", "poly"):

@@ -238,12 +238,12 @@ def _one_atom_less(text):
     return "\n".join(lines[:-1]) + "\n"
 
 
-sys.path.insert(0, tools)
-import drive as dr  # noqa: E402
-import granwave_io  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(tools)), "python"))
+from granwave import drive as dr  # noqa: E402
+from granwave import io as granwave_io  # noqa: E402
 import numpy as np  # noqa: E402
-import pipeline  # noqa: E402
-import report as rp  # noqa: E402
+from granwave import pipeline  # noqa: E402
+from granwave import report as rp  # noqa: E402
 
 with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as out2:
     res, _ = run_paper(out, 1)

@@ -16,8 +16,8 @@ import tempfile
 import deckcheck as dc
 
 inputs, tools = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-import analysis  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(tools)), "python"))
+from granwave import analysis  # noqa: E402
 
 with tempfile.TemporaryDirectory() as tmp:
     dc.settle(tmp, inputs, NX=32, NY=8)

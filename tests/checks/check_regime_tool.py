@@ -19,8 +19,8 @@ import tempfile
 import numpy as np
 
 tools = sys.argv[1]
-sys.path.insert(0, tools)
-import analysis  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(tools)), "python"))
+from granwave import analysis  # noqa: E402
 
 D, nrows, nx = 1e-3, 21, 10
 h = analysis.depth(nrows, D)

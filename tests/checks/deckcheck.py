@@ -10,9 +10,9 @@ import sys
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import granwave_io  # noqa: E402  (the one dump reader)
-import pipeline  # noqa: E402  (the one LAMMPS command line; GRANWAVE_MPIRUN its mpirun)
+sys.path.insert(0, os.path.join(ROOT, "python"))
+from granwave import io as granwave_io  # noqa: E402  (the one dump reader)
+from granwave import pipeline  # noqa: E402  (the one LAMMPS command line; GRANWAVE_MPIRUN its mpirun)
 
 LMP = os.environ["GRANWAVE_LMP"]
 DECKS = os.path.join(ROOT, "tests", "decks")

@@ -11,7 +11,7 @@ from matplotlib.colors import LogNorm, Normalize   # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator  # noqa: E402
 import numpy as np                                 # noqa: E402
 
-import analysis                                    # noqa: E402
+from . import analysis                                   
 
 MM = 1e3   # m -> mm on the axes
 # every tick of a log scale labelled as a plain number (0.2, 0.5, 1, 2, ...)
@@ -245,10 +245,3 @@ def decline(out, curves, D):
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     return _save(fig, out, "fig9_decline.png")
-
-
-if __name__ == "__main__":
-    import module_help
-    module_help.main(__doc__,
-                     "tools/paper draws the figures; tools/paper --report-only --out DIR "
-                     "redraws them from DIR")

@@ -1,5 +1,5 @@
 """DIR/report.md: the paper's claims next to the numbers measured by the
-runs of tools/pipeline.py in DIR, with the figures of tools/figures.py, and
+runs of python/granwave/pipeline.py in DIR, with the figures of python/granwave/figures.py, and
 DIR/results.json with the same numbers for tests."""
 import json
 import math
@@ -8,12 +8,13 @@ import re
 
 import numpy as np
 
-import analysis as an
-import drive as dr
-import figures as fg
-from granwave_io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
+from . import ROOT
+from . import analysis as an
+from . import drive as dr
+from . import figures as fg
+from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                          read_maps, read_speed, read_timestep, write_maps)
-from pipeline import G, POLY_P, scenes
+from .pipeline import G, POLY_P, scenes
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 ACCEL = inputs_params("in.drive")["accel"]    # drive acceleration amplitude (m/s^2)
@@ -134,8 +135,7 @@ SNAPSHOT_WINDOWS = ("last",)
 
 def maps_file(size, key):
     """The committed window maps of a size's drive (doc/figures/SIZE/maps)."""
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    return os.path.join(root, "doc", "figures", size, "maps", "drive_%s.npz" % key)
+    return os.path.join(ROOT, "doc", "figures", size, "maps", "drive_%s.npz" % key)
 
 
 def drive_data(out, sc, key):
@@ -202,7 +202,7 @@ def drive_grids(windows, meta, nx, where):
 
 
 def drive_numbers(w, course, bonds, D, freq):
-    """Every Sec. IV measure (tools/drive.py) of one drive's windows w, its
+    """Every Sec. IV measure (python/granwave/drive.py) of one drive's windows w, its
     expansion's time course and its packing's loaded horizontal bonds."""
     last, prev, early = w["last"], w["prev"], w["early"]
     x, y = last["x"], last["y"]
@@ -311,7 +311,7 @@ def _peaks_text(p):
 
 def drive_rows(res, sc):
     """The claims of Sec. IV, each with its measure and its rule's verdict
-    (tools/drive.py; doc/paper.md)."""
+    (python/granwave/drive.py; doc/paper.md)."""
     dm, dp, mp = res["drive_mono"], res["drive_poly"], res["drive_mono_vs_poly"]
     width, height = (sc["DNX"] - 1) * D, (sc["DNY"] - 1) * dr.ROW * D
     rows = ["## Sec. IV: continuous drive (%g Hz, %g g)" % (FREQ, ACCEL / G), "",
@@ -625,10 +625,3 @@ def write(out, size, maps=False):
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(markdown(size, sc, res, figs, timings))
     return res
-
-
-if __name__ == "__main__":
-    import module_help
-    module_help.main(__doc__,
-                     "tools/paper writes the report; tools/paper --report-only --out DIR "
-                     "rewrites it from DIR")

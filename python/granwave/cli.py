@@ -1,10 +1,8 @@
-"""What the modules of tools/ say when run directly (and the parser of the
-commands that document themselves in their docstring): they have no command
-line of their own (tools/paper, tools/packings and the executable .py files
-are the command lines). `python3 tools/MODULE.py [--help]`
-prints the module's summary and which command uses it, and exits 0; any
-other argument is an error (exit 2). run() is the commands' one way to
-end on a file they cannot read."""
+"""The command lines of granwave's analysis package: the one argument
+parser of the commands (tools/*.py and tools/paper, tools/packings,
+tools/calibrate), whose module docstring is their help, the argparse types
+of their options, run() (the one way a command ends on a file it cannot
+read) and command() (what the thin commands of tools/ call)."""
 import argparse
 import math
 import sys
@@ -46,10 +44,9 @@ def count(text):
 def run(command):
     """Run a command's main() and return its exit code; a file it cannot
     open (missing, a directory, unreadable or unwritable, or not the output
-    it should be:
-    granwave_io.BadInput) ends it with one ERROR line naming the file, exit
+    it should be: granwave.io.BadInput) ends it with one ERROR line naming the file, exit
     1, instead of a traceback."""
-    import granwave_io
+    from . import io as granwave_io
     try:
         return command()
     except OSError as e:
@@ -58,15 +55,8 @@ def run(command):
         sys.exit("ERROR: %s" % e)
 
 
-def main(doc, use):
-    """Call as `if __name__ == "__main__": module_help.main(__doc__, USE)`."""
-    print(doc.strip().split("\n\n")[0])
-    print("\nA module without a command line of its own: %s" % use)
-    if sys.argv[1:] not in ([], ["-h"], ["--help"]):
-        print("ERROR: no options (%s)" % " ".join(sys.argv[1:]), file=sys.stderr)
-        sys.exit(2)
-    sys.exit(0)
-
-
-if __name__ == "__main__":
-    main(__doc__, "the commands of tools/ use it for their parser and their ERROR lines")
+def command(name):
+    """Run the command of module granwave.NAME (its main()) and exit with
+    its code: the whole of each tools/NAME.py."""
+    import importlib
+    sys.exit(run(importlib.import_module("granwave." + name).main))

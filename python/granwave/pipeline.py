@@ -27,7 +27,7 @@ import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
-from granwave_io import inputs_params  # noqa: E402
+from .io import inputs_params 
 
 # The MPI launcher of the tools and benches (GRANWAVE_MPIRUN overrides it):
 # OpenMPI with its shared-memory eager limit at 64 KiB, so that the 18 KB
@@ -357,9 +357,3 @@ class Runner:
                 if time.time() - last >= self.interval and (pending or running):
                     print(self.status(todo, done, list(running.values()), rate), flush=True)
                     last = time.time()
-
-
-if __name__ == "__main__":
-    import module_help
-    module_help.main(__doc__,
-                     "tools/paper and tools/packings run their tasks through it")

@@ -22,6 +22,8 @@ import zipfile
 
 import numpy as np
 
+from . import ROOT
+
 
 class BadInput(ValueError):
     """An output that is not what its reader expects (missing column, other
@@ -230,8 +232,7 @@ def read_params(deck):
 def inputs_params(name):
     """read_params of inputs/NAME in this repository, read once (the tools
     only read the values)."""
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    return read_params(os.path.join(root, "inputs", name))
+    return read_params(os.path.join(ROOT, "inputs", name))
 
 
 # the triangular lattice's row spacing in units of its bead diameter D (the
@@ -256,6 +257,6 @@ def lattice(x, y, nx):
 
 
 if __name__ == "__main__":
-    import module_help
-    module_help.main(__doc__, "import it (sys.path.insert(0, 'tools'); import granwave_io) to read "
+    from . import cli
+    cli.main(__doc__, "import it (sys.path.insert(0, 'tools'); import granwave_io) to read "
                      "dumps, fronts, speeds and local dumps")

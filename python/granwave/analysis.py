@@ -1,5 +1,5 @@
 """Numbers behind the paper's claims of Sec. III, from the outputs of
-inputs/in.pulse (read with granwave_io); tools/drive.py has those of Sec. IV
+inputs/in.pulse (read with granwave_io); python/granwave/drive.py has those of Sec. IV
 (inputs/in.drive). Every function returns plain floats/arrays; figures.py
 draws them and report.py states them.
 
@@ -8,7 +8,7 @@ the height of the beads resting on it (the pressure grows linearly in h).
 """
 import numpy as np
 
-from granwave_io import ROW  # noqa: F401  (the row spacing in D; analysis.ROW for the tools)
+from .io import ROW  # noqa: F401  (the row spacing in D; analysis.ROW for the tools)
 
 
 # The Hertz contact of the pair (src/hertz_kernel.h): with g = Y sqrt(R_eff),
@@ -171,10 +171,3 @@ def contact_stats(bonds, y_of_id, D):
                 inclined_open=float(np.mean(fd <= 0)),
                 overlap_lower=float(oh[low[hor]].mean() / D),
                 overlap_upper=float(oh[~low[hor]].mean() / D))
-
-
-if __name__ == "__main__":
-    import module_help
-    module_help.main(__doc__,
-                     "tools/paper runs the analyses; tools/paper --report-only --out DIR "
-                     "recomputes them from DIR")

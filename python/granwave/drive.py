@@ -13,7 +13,7 @@ import re
 
 import numpy as np
 
-from granwave_io import ROW, BadInput, lattice
+from .io import ROW, BadInput, lattice
 
 LOCKIN = ("ax_amp", "ax_phase", "ay_amp", "ay_phase", "ax_mean", "ay_mean")
 # the displacement's own fit in the same fix lockin displace: its window means
@@ -481,7 +481,7 @@ def loaded_horizontal(bonds):
     rows (id1 id2 overlap force angle): those within 30 degrees of horizontal
     whose force exceeds 0.1 of the mean 60-degree force (Fig. 1's "carry
     force"), as id pairs (n x 2, the smaller id first)."""
-    import analysis
+    from . import analysis
     angle, force = bonds[:, 4], bonds[:, 3]
     hor = analysis.horizontal(angle)
     mean_d = force[~hor & (force > 0)].mean()
@@ -768,9 +768,3 @@ def rule_poly_expands(ex, f, height):
     return (AGREES, ">= 95 %% of the columns rose by more than %g D and no fault line" % RISE) \
         if ok else (DISAGREES, "fewer than 95 %% of the columns rose by more than %g D, or a "
                     "fault line" % RISE)
-
-
-if __name__ == "__main__":
-    import module_help
-    module_help.main(__doc__,
-                     "tools/paper computes Sec. IV with it")
