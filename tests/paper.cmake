@@ -103,3 +103,14 @@ add_test(NAME dispersion_packing_tool COMMAND ${PYTHON3}
 # every command of tools/ and bench/ answers --help (exit 0, a description)
 add_test(NAME commands_help COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checks/check_help.py
          ${PROJECT_SOURCE_DIR})
+
+# tools/scan (granwave.scan): planted responses (a localised one found, a
+# smooth one not), inputs/in.response against another deck's compute
+# linear/response of the same state, serial and np 2, the undamped phases,
+# the tool's table and its reuse of made maps; in.response's bad input.
+granwave_deck_check(scan check_scan.py ${PROJECT_SOURCE_DIR}/inputs)
+granwave_error_cases(response_bad ../../inputs/in.response
+    "freq_zero|in.response needs freq > 0 .*not freq 0,|freq=0"
+    "dscale_negative|in.response needs .*dscale >= 0, not .*dscale -1|dscale=-1"
+    "freq_not_a_number|Invalid Boolean syntax in if command\\|Variable freq: Non-numeric|freq=abc"
+    "engine|in.response needs -var engine granwave .pair hertz/lattice., not stock|engine=stock")

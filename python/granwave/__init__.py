@@ -20,7 +20,8 @@ The package's other modules are the project's analysis (numpy, no LAMMPS):
 granwave.io (the readers of the decks' outputs), granwave.analysis and
 granwave.drive (the measures of Secs. III and IV), granwave.figures,
 granwave.report and granwave.pipeline (tools/paper), and those of the
-commands of tools/ (front, gaps, linear, modes, regime, dispersion, cli).
+commands of tools/ (front, gaps, linear, modes, regime, dispersion, scan,
+cli).
 """
 import ctypes
 import os

@@ -1,0 +1,251 @@
+"""The linear frequency response of a static packing, scanned: compute
+linear/response (inputs/in.response, the frozen lattice solved in the
+frequency domain) at log-spaced frequencies and at scaled damping rates,
+and per response map the localisation measures of Sec. IV (granwave.drive:
+peaks of >= 2 beads above 3 x the local trend and the rule that calls a
+map localised, their share of sum a^2, the irregularity, the IPR of the
+amplitude and of its residual over the trend, the decline far/near) and the
+response at three fixed detector beads, as Liu and Nagel measured it.
+
+  tools/scan STATIC [--fmin 10] [--fmax 1000] [--n 40] [--freqs LIST]
+             [--damping LIST] [--out DIR] [--jobs J] [--lmp PATH]
+
+STATIC is a static equilibrium (inputs/in.static). Writes DIR/scan.md (a
+table per damping), DIR/scan.json and DIR/scan_detectors.png,
+DIR/scan_localisation.png; the maps are DIR/maps/*.dump. A scan that was
+stopped continues: a map already in DIR made from the same restart, decks
+and binary (DIR/made.json) is not made again. Progress: one line per map
+with the time left."""
+import json
+import os
+import subprocess
+import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+
+import numpy as np
+
+from . import ROOT, cli, drive, io, pipeline
+
+INPUTS = os.path.join(ROOT, "inputs")
+DECKS = ("in.response", "in.params", "in.engine")
+COLUMNS = {"c_lin[1]": "ax_amp", "c_lin[2]": "ax_phase", "c_lin[3]": "ay_amp",
+           "c_lin[4]": "ay_phase"}
+# (row, column) of the detector beads as fractions of the grid
+DETECTORS = {"centre": (0.5, 0.5), "far": (0.5, 0.75), "upper near": (0.75, 0.25)}
+
+
+def frequencies(fmin, fmax, n):
+    """n log-spaced frequencies from fmin to fmax (Hz), each to 4 digits."""
+    if not (0 < fmin < fmax) or n < 2:
+        raise ValueError("needs 0 < fmin < fmax and n >= 2, not fmin %g, fmax %g, n %d"
+                         % (fmin, fmax, n))
+    return sorted({float("%.4g" % f) for f in np.geomspace(fmin, fmax, n)})
+
+
+def map_name(dscale, freq):
+    return "d%g_f%g" % (dscale, freq)
+
+
+def response_grid(path, D):
+    """A response dump of in.response on the lattice grid [row, column]:
+    x, y and the x, y acceleration amplitude and phase; a BadInput naming
+    the file if a column is missing or the beads are not rows."""
+    _, d = io.read_dump(path)
+    missing = [c for c in ("x", "y") + tuple(COLUMNS) if c not in d]
+    if missing:
+        raise io.BadInput("%s: no column %s (in.response's dumps have id x y diameter "
+                          "c_lin[1..4])" % (path, " ".join(missing)))
+    nx = int(np.count_nonzero(d["y"] < d["y"].min() + 0.25 * io.ROW * D))
+    try:
+        idx = io.lattice(d["x"], d["y"], nx)
+    except ValueError as e:
+        raise io.BadInput("%s: %s" % (path, e))
+    g = {"x": d["x"][idx], "y": d["y"][idx]}
+    for column, name in COLUMNS.items():
+        g[name] = d[column][idx]
+    return g
+
+
+def measures(g, D):
+    """The localisation measures and the detectors of one response grid."""
+    p = drive.peaks(g["ax_amp"], g["x"], g["y"], D)
+    a = drive.interior(g["ax_amp"])
+    residual = a / drive.local_trend(a)
+    nr, nc = g["ax_amp"].shape
+    detectors = {}
+    for name, (fr, fc) in DETECTORS.items():
+        r, c = int(round(fr * (nr - 1))), int(round(fc * (nc - 1)))
+        detectors[name] = dict(row=r, column=c, amplitude=float(g["ax_amp"][r, c]),
+                               phase=float(g["ax_phase"][r, c]))
+    verdict, why = drive.rule_localised(p)
+    return dict(n_peaks=p["n_peaks"], peak_share=p["share"], irregularity=p["irregularity"],
+                ipr=p["ipr"], residual_ipr=drive.ipr(residual),
+                far_near=drive.decline(g["ax_amp"])["far_near"], detectors=detectors,
+                localised=verdict == drive.AGREES, rule=why)
+
+
+class Scan:
+    """The maps of one static restart in DIR, made with LMP."""
+
+    def __init__(self, restart, outdir, lmp, jobs):
+        self.restart, self.outdir, self.lmp, self.jobs = restart, outdir, lmp, jobs
+        os.makedirs(os.path.join(outdir, "maps"), exist_ok=True)
+        self.made_path = os.path.join(outdir, "made.json")
+        self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
+        # what every map is made from
+        self.source = dict(restart=pipeline.file_hash(restart), binary=pipeline.file_hash(lmp),
+                           decks={d: pipeline.file_hash(os.path.join(INPUTS, d)) for d in DECKS})
+
+    def dump(self, name):
+        return os.path.join(self.outdir, "maps", name + ".dump")
+
+    def done(self, name):
+        return self.made.get(name) == self.source and os.path.exists(self.dump(name))
+
+    def make(self, dscale, freq):
+        name = map_name(dscale, freq)
+        log = os.path.join(self.outdir, "maps", name + ".log")
+        cmd = pipeline.lammps_command(self.lmp, os.path.join(INPUTS, "in.response"), log,
+                                      {"inputs": INPUTS, "in": os.path.abspath(self.restart),
+                                       "freq": freq, "dscale": dscale,
+                                       "out": self.dump(name)})
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            tail = open(log).read()[-1500:] if os.path.exists(log) else proc.stdout[-1500:]
+            raise RuntimeError("in.response at %g Hz, damping x %g failed (exit %d); the end "
+                               "of %s:\n%s" % (freq, dscale, proc.returncode, log, tail))
+        return name
+
+    def run(self, points):
+        """Make the maps of (dscale, freq) POINTS not made yet, JOBS at a time."""
+        todo = [(d, f) for d, f in points if not self.done(map_name(d, f))]
+        print("scan: %d maps, %d to make, %d reused from %s" % (len(points), len(todo),
+                                                              len(points) - len(todo),
+                                                              self.outdir), flush=True)
+        start = time.time()
+        with ThreadPoolExecutor(self.jobs) as pool:
+            futures = [pool.submit(self.make, d, f) for d, f in todo]
+            for k, fut in enumerate(as_completed(futures), 1):
+                name = fut.result()
+                self.made[name] = self.source
+                with open(self.made_path + ".part", "w") as out:
+                    json.dump(self.made, out, indent=1)
+                os.replace(self.made_path + ".part", self.made_path)
+                spent = time.time() - start
+                print("  [%d/%d] %s  %.0f s, about %.0f s left" % (
+                    k, len(todo), name, spent, spent / k * (len(todo) - k)), flush=True)
+
+
+def table(results, dscale):
+    """The markdown table of one damping's frequencies."""
+    names = list(DETECTORS)
+    out = ["### Damping x %g" % dscale, "",
+           "| f (Hz) | peaks | peak share | irregularity | IPR | residual IPR | far/near | "
+           + " | ".join("|a_x| %s" % n for n in names) + " | localised |",
+           "|---" * (8 + len(names)) + "|"]
+    for r in sorted((r for r in results if r["dscale"] == dscale), key=lambda r: r["freq"]):
+        m = r["measures"]
+        out.append("| %g | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s |" % (
+            r["freq"], m["n_peaks"], m["peak_share"], m["irregularity"], m["ipr"],
+            m["residual_ipr"], m["far_near"],
+            " | ".join("%.3g" % m["detectors"][n]["amplitude"] for n in names),
+            "yes" if m["localised"] else "no"))
+    return out
+
+
+def figures(results, outdir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    dscales = sorted({r["dscale"] for r in results})
+    fig, axes = plt.subplots(1, len(DETECTORS), figsize=(4 * len(DETECTORS), 3.2), squeeze=False)
+    for ax, name in zip(axes[0], DETECTORS):
+        for d in dscales:
+            rs = sorted((r for r in results if r["dscale"] == d), key=lambda r: r["freq"])
+            ax.loglog([r["freq"] for r in rs],
+                      [r["measures"]["detectors"][name]["amplitude"] for r in rs],
+                      ".-", label="damping x %g" % d)
+        ax.set_title("detector %s" % name, fontsize=9)
+        ax.set_xlabel("f (Hz)")
+    axes[0][0].set_ylabel("|a_x| (m/s^2)")
+    axes[0][0].legend(fontsize=7)
+    fig.savefig(os.path.join(outdir, "scan_detectors.png"), dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
+    for d in dscales:
+        rs = sorted((r for r in results if r["dscale"] == d), key=lambda r: r["freq"])
+        f = [r["freq"] for r in rs]
+        axes[0].semilogx(f, [r["measures"]["n_peaks"] for r in rs], ".-", label="x %g" % d)
+        axes[1].semilogx(f, [r["measures"]["residual_ipr"] for r in rs], ".-")
+    axes[0].axhline(3, color="grey", lw=0.8)
+    axes[0].set_ylabel("peaks (localised: >= 3)")
+    axes[1].set_ylabel("IPR of |a_x| over its trend")
+    for ax in axes:
+        ax.set_xlabel("f (Hz)")
+    axes[0].legend(fontsize=7, title="damping")
+    fig.savefig(os.path.join(outdir, "scan_localisation.png"), dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def report(scan, points, D):
+    results = []
+    for d, f in points:
+        g = response_grid(scan.dump(map_name(d, f)), D)
+        results.append(dict(dscale=d, freq=f, measures=measures(g, D)))
+    lines = ["# Linear frequency response of %s" % scan.restart, "",
+             "compute linear/response (inputs/in.response) of the static state, the left wall "
+             "driven in x at 0.5 g; localisation of |a_x| as Sec. IV measures it "
+             "(granwave.drive: peaks of >= 2 beads above %g x the local trend; localised: >= 3 "
+             "peaks); detectors at (row, column) %s of the grid." % (
+                 drive.PEAK, ", ".join("%s %s" % (n, (r["row"], r["column"])) for n, r in
+                                       results[0]["measures"]["detectors"].items())), ""]
+    for d in sorted({d for d, _ in points}):
+        lines += table(results, d) + [""]
+    with open(os.path.join(scan.outdir, "scan.md"), "w") as out:
+        out.write("\n".join(lines))
+    with open(os.path.join(scan.outdir, "scan.json"), "w") as out:
+        json.dump(results, out, indent=1)
+    figures(results, scan.outdir)
+    return results
+
+
+def numbers(text):
+    """argparse type: a comma-separated list of numbers > 0"""
+    return [cli.positive(v) for v in text.split(",")]
+
+
+def main():
+    ap = cli.parser(__doc__)
+    ap.add_argument("restart", metavar="STATIC", help="a static equilibrium (in.static)")
+    ap.add_argument("--fmin", type=cli.positive, default=10.0, help="lowest frequency (Hz)")
+    ap.add_argument("--fmax", type=cli.positive, default=1000.0, help="highest frequency (Hz)")
+    ap.add_argument("--n", type=cli.count, default=40, help="log-spaced frequencies (default 40)")
+    ap.add_argument("--freqs", type=numbers, metavar="LIST",
+                    help="these frequencies instead (Hz, comma-separated)")
+    ap.add_argument("--damping", type=lambda t: [float(v) for v in t.split(",")], default=[1.0],
+                    metavar="LIST", help="scales of gamma_n, gamma_s (comma-separated, >= 0; "
+                    "default 1)")
+    ap.add_argument("--out", default="scan", metavar="DIR", help="output directory (default scan)")
+    ap.add_argument("--jobs", type=cli.count, default=2, help="LAMMPS runs at a time (default 2)")
+    ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp_granwave"),
+                    help="launcher (default build/lmp_granwave)")
+    a = ap.parse_args()
+    if any(not (d >= 0 and np.isfinite(d)) for d in a.damping):
+        ap.error("--damping scales must be finite and >= 0")
+    try:
+        freqs = a.freqs or frequencies(a.fmin, a.fmax, a.n)
+    except ValueError as e:
+        ap.error(str(e))
+    if not os.path.isfile(a.restart):
+        raise io.BadInput("%s: no such restart file (make one with inputs/in.static)"
+                          % a.restart)
+    D = io.inputs_params("in.params")["D"]
+    points = [(d, f) for d in a.damping for f in freqs]
+    scan = Scan(a.restart, a.out, a.lmp, a.jobs)
+    try:
+        scan.run(points)
+    except RuntimeError as e:
+        raise io.BadInput(str(e))
+    report(scan, points, D)
+    print("scan: %s" % os.path.join(a.out, "scan.md"))
+    return 0
