@@ -27,7 +27,6 @@ import numpy as np
 from . import ROOT, cli, drive, io, pipeline
 
 INPUTS = os.path.join(ROOT, "inputs")
-DECKS = ("in.response", "in.params", "in.engine")
 COLUMNS = {"c_lin[1]": "ax_amp", "c_lin[2]": "ax_phase", "c_lin[3]": "ay_amp",
            "c_lin[4]": "ay_phase"}
 # (row, column) of the detector beads as fractions of the grid
@@ -94,7 +93,8 @@ class Scan:
         self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
         # what every map is made from
         self.source = dict(restart=pipeline.file_hash(restart), binary=pipeline.file_hash(lmp),
-                           decks={d: pipeline.file_hash(os.path.join(INPUTS, d)) for d in DECKS})
+                           decks={d: pipeline.file_hash(os.path.join(INPUTS, d))
+                                  for d in pipeline.deck_files(INPUTS, "in.response")})
 
     def dump(self, name):
         return os.path.join(self.outdir, "maps", name + ".dump")
