@@ -46,7 +46,10 @@ def lammps_command(lmp, deck, log, variables=(), np_=1, prefix=(), screen=False)
     deck tests): mpirun() for np_ > 1, then PREFIX (e.g. /usr/bin/time -v),
     the launcher LMP on DECK with its log LOG, no citation reminder, no
     screen output unless SCREEN, and -var NAME VALUE for each item of
-    VARIABLES (a dict), in order."""
+    VARIABLES (a dict), in order. A relative LMP path is made absolute (the
+    runs' working directory is their own); a bare name is looked up in PATH."""
+    if os.sep in lmp:
+        lmp = os.path.abspath(lmp)
     cmd = (mpirun(np_) if np_ > 1 else []) + list(prefix)
     cmd += [lmp, "-in", deck, "-log", log, "-nocite"] + ([] if screen else ["-screen", "none"])
     for key, value in dict(variables).items():
