@@ -32,7 +32,6 @@
 #include "modify.h"
 #include "update.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -375,23 +374,22 @@ void FixLockin::finish(int i)
     for (int k = 0; k < nresult; k++) result[i][k] = 0.0;
     return;
   }
-  // with displace the signal's own fit goes after the acceleration's
-  double *fit = result[i] + (displace ? NFIT : 0);
-  for (int d = 0; d < 2; d++) {
-    const granwave::LockinResult r = granwave::lockin_result(gram_inverse, &sums[i][d * NB]);
+  // component d's fit into the NFIT columns from fit
+  auto store = [](double *fit, int d, const granwave::LockinResult &r) {
     fit[2 * d] = r.amplitude;
     fit[2 * d + 1] = r.phase;
     fit[4 + d] = r.mean;
-  }
-  if (!displace) return;
+  };
+  // with displace the signal's own fit goes after the acceleration's
   const double *e = sums[i] + NSUMS;
   for (int d = 0; d < 2; d++) {
-    const granwave::LockinEnds ends = {t_first, e[d], e[2 + d], t_last, e[4 + d], e[6 + d]};
-    const granwave::LockinResult r =
-        granwave::lockin_second_derivative(omega, h_sampled, &sums[i][d * NB], ends);
-    result[i][2 * d] = r.amplitude;
-    result[i][2 * d + 1] = r.phase;
-    result[i][4 + d] = r.mean;
+    store(result[i] + (displace ? NFIT : 0), d,
+          granwave::lockin_result(gram_inverse, &sums[i][d * NB]));
+    if (displace)
+      store(result[i], d,
+            granwave::lockin_second_derivative(
+                omega, h_sampled, &sums[i][d * NB],
+                {t_first, e[d], e[2 + d], t_last, e[4 + d], e[6 + d]}));
   }
 }
 
