@@ -25,6 +25,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 import numpy as np
 
 from . import ROOT, cli, drive, io, pipeline
+from .front import row_length
 
 INPUTS = os.path.join(ROOT, "inputs")
 COLUMNS = {"c_lin[1]": "ax_amp", "c_lin[2]": "ax_phase", "c_lin[3]": "ay_amp",
@@ -54,7 +55,7 @@ def response_grid(path, D):
     if missing:
         raise io.BadInput("%s: no column %s (in.response's dumps have id x y diameter "
                           "c_lin[1..4])" % (path, " ".join(missing)))
-    nx = int(np.count_nonzero(d["y"] < d["y"].min() + 0.25 * io.ROW * D))
+    nx = row_length(d["y"], D)
     try:
         idx = io.lattice(d["x"], d["y"], nx)
     except ValueError as e:
