@@ -48,16 +48,18 @@ def ensure_launcher(lmp):
                    stdout=subprocess.DEVNULL)
 
 
-def ensure_scene(lmp, work, nx, ny, disperse, engine="stock"):
+def ensure_scene(lmp, work, nx, ny, disperse, engine="stock", nproc=1):
     """The equilibrated nx x ny packing (inputs/in.packing + in.equilibrate
-    with ENGINE), made once and cached in work under a name that holds the
-    decks' digest."""
+    with ENGINE, on nproc ranks), made once and cached in work under a name
+    that holds the decks' digest (and the ranks, if more than one: the
+    settled state differs from the serial one by round-off)."""
     digest = hashlib.sha1()
     for deck in ("in.params", "in.packing", "in.equilibrate", "in.engine"):
         with open(os.path.join(INPUTS, deck), "rb") as f:
             digest.update(f.read())
     tag = ("" if disperse == "mono" else "_" + disperse) + ("" if engine == "stock" else
                                                              "_" + engine)
+    tag += "_np%d" % nproc if nproc > 1 else ""
     scene = os.path.join(work, "scene_%dx%d%s_%s.restart" % (nx, ny, tag, digest.hexdigest()[:10]))
     if os.path.exists(scene):
         return scene
@@ -65,10 +67,11 @@ def ensure_scene(lmp, work, nx, ny, disperse, engine="stock"):
           flush=True)
     pack = "scene_%dx%d%s.pack" % (nx, ny, tag)
     sh(lammps(lmp, os.path.join(INPUTS, "in.packing"), pack + ".log",
-              dict(inputs=INPUTS, disperse=disperse, NX=nx, NY=ny, out=pack)), work, pack + ".log")
+              dict(inputs=INPUTS, disperse=disperse, NX=nx, NY=ny, out=pack), nproc), work,
+       pack + ".log")
     sh(lammps(lmp, os.path.join(INPUTS, "in.equilibrate"), pack + ".eq.log",
-              dict(inputs=INPUTS, engine=engine, out=scene + ".tmp", **{"in": pack})), work,
-       pack + ".eq.log")
+              dict(inputs=INPUTS, engine=engine, out=scene + ".tmp", **{"in": pack}), nproc),
+       work, pack + ".eq.log")
     os.rename(scene + ".tmp", scene)
     return scene
 
@@ -105,3 +108,31 @@ def max_rss(stderr):
     """The largest resident set of /usr/bin/time -v's reports (MB)."""
     return max(int(k) for k in re.findall(r"Maximum resident set size \(kbytes\): (\d+)",
                                           stderr)) / 1024.0
+
+
+COMPARE = os.path.join(ROOT, "bench", "in.compare")
+
+
+def bare_step(lmp, work, scene, engine, nproc, steps, diag="none", log=None):
+    """bench/in.compare (the bare step: a step pulse A = 0.01 D at the left
+    wall) with ENGINE on nproc ranks under /usr/bin/time -v: the run's loop
+    time, ranks, steps, atoms and timers (runs), LAMMPS' memory per rank
+    (mem_lammps, MB), the thermo rows (step, cpu) of the run (cpu), max RSS
+    per rank (rss, MB) and the CPU share (cpu_pct, %)."""
+    log = log or "%s_np%d.log" % (engine, nproc)
+    cmd = lammps(lmp, COMPARE, log, dict(inputs=INPUTS, scene=scene, engine=engine, steps=steps,
+                                         diag=diag), nproc, timed=True)
+    proc = sh(cmd, work, log)
+    text = open(os.path.join(work, log)).read()
+    res = runs(text)[-1]
+    mem = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| \S+ \| (\S+) "
+                     r"Mbytes", text)
+    res["mem_lammps"] = float(mem[-1])
+    # thermo rows "step time cpu" of the last run
+    block = text[text.rfind("Step Time CPU"):text.rfind("Loop time")]
+    res["cpu"] = [(int(a), float(c)) for a, _, c in re.findall(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s*$",
+                                                              block, re.M)]
+    res["rss"] = max_rss(proc.stderr)
+    res["cpu_pct"] = cpu_share(proc.stderr)
+    res["engine"] = engine
+    return res
