@@ -29,7 +29,8 @@ granwave_error_cases(equilibrate_bad ../../inputs/in.equilibrate
 granwave_deck_check(static_equilibrium check_static.py ${PROJECT_SOURCE_DIR}/inputs)
 granwave_error_cases(static_bad ../../inputs/in.static
     "engine|in.static needs -var engine granwave .pair hertz/lattice., not stock|engine=stock"
-    "maxiter_negative|in.static needs ftol > 0 .N. and a whole maxiter >= 0.*maxiter -1|maxiter=-1")
+    "maxiter_negative|in.static needs ftol > 0 .N. and a whole maxiter >= 0.*maxiter -1|maxiter=-1"
+    "jitter_negative|in.static needs jitter >= 0 .m. and a whole seed >= 1, not jitter -1|jitter=-1")
 
 # in.pulse's front option; whether its front reached the far wall or it
 # stopped at tmax (the .speed rows' passed flag, the depth fits without
@@ -111,6 +112,7 @@ add_test(NAME commands_help COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check
 granwave_deck_check(scan check_scan.py ${PROJECT_SOURCE_DIR}/inputs)
 granwave_error_cases(response_bad ../../inputs/in.response
     "freq_zero|in.response needs freq > 0 .*not freq 0,|freq=0"
-    "dscale_negative|in.response needs .*dscale >= 0, not .*dscale -1|dscale=-1"
+    "dscale_negative|in.response needs .*dscale >= 0.*, not .*dscale -1|dscale=-1"
+    "nmodes_fraction|in.response needs .*a whole nmodes >= 0, not .*nmodes 2.5|nmodes=2.5"
     "freq_not_a_number|Invalid Boolean syntax in if command\\|Variable freq: Non-numeric|freq=abc"
     "engine|in.response needs -var engine granwave .pair hertz/lattice., not stock|engine=stock")

@@ -8,14 +8,28 @@ amplitude and of its residual over the trend, the decline far/near) and the
 response at three fixed detector beads, as Liu and Nagel measured it.
 
   tools/scan STATIC [--fmin 10] [--fmax 1000] [--n 40] [--freqs LIST]
-             [--damping LIST] [--out DIR] [--jobs J] [--lmp PATH]
+             [--damping LIST] [--modes N] [--against DIR ...] [--out DIR]
+             [--jobs J] [--lmp PATH]
 
 STATIC is a static equilibrium (inputs/in.static). Writes DIR/scan.md (a
 table per damping), DIR/scan.json and DIR/scan_detectors.png,
 DIR/scan_localisation.png; the maps are DIR/maps/*.dump. A scan that was
 stopped continues: a map already in DIR made from the same restart, decks
 and binary (DIR/made.json) is not made again. Progress: one line per map
-with the time left."""
+with the time left.
+
+--modes N adds the modal density: with the first damping's maps, the N
+normal modes nearest each frequency (compute linear/modes, the same frozen
+lattice undamped), their density (N - 1) / (f_N - f_1) in modes per Hz and
+the distance to the nearest mode.
+
+--against DIR compares this scan with the scans of rearranged packings in
+the DIRs (the same lattice sites: other poly seeds, jittered mono; made with
+the same frequencies and dampings): per frequency the complex correlation
+of the x response maps over the interior beads and the median factor by
+which a bead's |a_x| changes, and per detector the correlation of
+ln |a_x| over the frequencies. Writes DIR/against.md and .json and
+DIR/against.png."""
 import json
 import os
 import subprocess
@@ -26,6 +40,7 @@ import numpy as np
 
 from . import ROOT, cli, drive, io, pipeline
 from .front import row_length
+from .modes import read_table
 
 INPUTS = os.path.join(ROOT, "inputs")
 COLUMNS = {"c_lin[1]": "ax_amp", "c_lin[2]": "ax_phase", "c_lin[3]": "ay_amp",
@@ -84,11 +99,58 @@ def measures(g, D):
                 localised=verdict == drive.AGREES, rule=why)
 
 
+def modal_density(path, freq):
+    """Of the modes in one in.response modes table (compute linear/modes, the
+    N nearest freq): their density (N - 1) / (f_max - f_min) in modes per
+    Hz, the nearest mode's frequency and participation ratio."""
+    f, pr = read_table(path)
+    if len(f) < 2 or f.max() <= f.min():
+        raise io.BadInput("%s: needs at least two distinct modes for a density, not %d"
+                          % (path, len(f)))
+    k = int(np.argmin(np.abs(f - freq)))
+    return dict(density=float((len(f) - 1) / (f.max() - f.min())), nearest=float(f[k]),
+                nearest_pr=float(pr[k]), n=len(f))
+
+
+def complex_x(g):
+    """a_x e^{i phi_x} over the interior beads"""
+    return drive.interior(g["ax_amp"] * np.exp(1j * g["ax_phase"]))
+
+
+def rearranged(g, h):
+    """How a rearrangement changes a response map: the complex correlation
+    |<a, b>| / (|a| |b|) of the x maps over the interior (1: the same map up
+    to a factor) and the median over the interior beads of |ln(|b| / |a|)|
+    (a bead's typical change, as a factor e^m)."""
+    a, b = complex_x(g), complex_x(h)
+    if a.shape != b.shape:
+        raise io.BadInput("the maps compared have %s and %s interior beads: not the same "
+                          "lattice" % (a.shape, b.shape))
+    corr = abs(np.vdot(a, b)) / (np.linalg.norm(a) * np.linalg.norm(b))
+    ok = (np.abs(a) > 0) & (np.abs(b) > 0)
+    change = np.median(np.abs(np.log(np.abs(b[ok]) / np.abs(a[ok]))))
+    return dict(correlation=float(corr), median_log_change=float(change))
+
+
+def detector_correlation(ours, theirs):
+    """Per detector, the correlation over frequency of ln |a_x| of two scans
+    of one damping: OURS, THEIRS lists of {detector: |a_x|} sorted by
+    frequency (nan with fewer than 3 frequencies)."""
+    out = {}
+    for name in DETECTORS:
+        a = np.log([r[name] for r in ours])
+        b = np.log([r[name] for r in theirs])
+        out[name] = float(np.corrcoef(a, b)[0, 1]) if len(a) > 2 else float("nan")
+    return out
+
+
 class Scan:
     """The maps of one static restart in DIR, made with LMP."""
 
-    def __init__(self, restart, outdir, lmp, jobs):
+    def __init__(self, restart, outdir, lmp, jobs, nmodes=0, modes_dscale=None):
         self.restart, self.outdir, self.lmp, self.jobs = restart, outdir, lmp, jobs
+        # the maps of damping modes_dscale carry the nmodes modes nearest their frequency
+        self.nmodes, self.modes_dscale = nmodes, modes_dscale
         os.makedirs(os.path.join(outdir, "maps"), exist_ok=True)
         self.made_path = os.path.join(outdir, "made.json")
         self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
@@ -100,8 +162,19 @@ class Scan:
     def dump(self, name):
         return os.path.join(self.outdir, "maps", name + ".dump")
 
-    def done(self, name):
-        return self.made.get(name) == self.source and os.path.exists(self.dump(name))
+    def modes(self, name):
+        return os.path.join(self.outdir, "maps", name + ".modes.txt")
+
+    def nmodes_of(self, dscale):
+        return self.nmodes if dscale == self.modes_dscale else 0
+
+    def source_of(self, dscale):
+        n = self.nmodes_of(dscale)
+        return dict(self.source, nmodes=n) if n else self.source
+
+    def done(self, dscale, freq):
+        name = map_name(dscale, freq)
+        return self.made.get(name) == self.source_of(dscale) and os.path.exists(self.dump(name))
 
     def make(self, dscale, freq):
         name = map_name(dscale, freq)
@@ -109,17 +182,18 @@ class Scan:
         cmd = pipeline.lammps_command(self.lmp, os.path.join(INPUTS, "in.response"), log,
                                       {"inputs": INPUTS, "in": os.path.abspath(self.restart),
                                        "freq": freq, "dscale": dscale,
-                                       "out": self.dump(name)})
+                                       "nmodes": self.nmodes_of(dscale),
+                                       "modesout": self.modes(name), "out": self.dump(name)})
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             tail = open(log).read()[-1500:] if os.path.exists(log) else proc.stdout[-1500:]
             raise RuntimeError("in.response at %g Hz, damping x %g failed (exit %d); the end "
                                "of %s:\n%s" % (freq, dscale, proc.returncode, log, tail))
-        return name
+        return dscale, name
 
     def run(self, points):
         """Make the maps of (dscale, freq) POINTS not made yet, JOBS at a time."""
-        todo = [(d, f) for d, f in points if not self.done(map_name(d, f))]
+        todo = [(d, f) for d, f in points if not self.done(d, f)]
         print("scan: %d maps, %d to make, %d reused from %s" % (len(points), len(todo),
                                                               len(points) - len(todo),
                                                               self.outdir), flush=True)
@@ -127,8 +201,8 @@ class Scan:
         with ThreadPoolExecutor(self.jobs) as pool:
             futures = [pool.submit(self.make, d, f) for d, f in todo]
             for k, fut in enumerate(as_completed(futures), 1):
-                name = fut.result()
-                self.made[name] = self.source
+                dscale, name = fut.result()
+                self.made[name] = self.source_of(dscale)
                 with open(self.made_path + ".part", "w") as out:
                     json.dump(self.made, out, indent=1)
                 os.replace(self.made_path + ".part", self.made_path)
@@ -154,6 +228,19 @@ def table(results, dscale):
     return out
 
 
+def modes_table(results):
+    """The modal density beside the response (the maps that carry modes)."""
+    out = ["### Modal density (compute linear/modes, undamped)", "",
+           "| f (Hz) | modes | density (1/Hz) | nearest mode (Hz) | its participation ratio | "
+           "peaks at this damping | residual IPR |", "|---" * 7 + "|"]
+    for r in sorted((r for r in results if "modes" in r), key=lambda r: r["freq"]):
+        m, q = r["modes"], r["measures"]
+        out.append("| %g | %d | %.3g | %.6g | %.3g | %d | %.3g |" % (
+            r["freq"], m["n"], m["density"], m["nearest"], m["nearest_pr"], q["n_peaks"],
+            q["residual_ipr"]))
+    return out
+
+
 def figures(results, outdir):
     import matplotlib
     matplotlib.use("Agg")
@@ -172,7 +259,8 @@ def figures(results, outdir):
     axes[0][0].legend(fontsize=7)
     fig.savefig(os.path.join(outdir, "scan_detectors.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
-    fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
+    withmodes = sorted((r for r in results if "modes" in r), key=lambda r: r["freq"])
+    fig, axes = plt.subplots(1, 3 if withmodes else 2, figsize=(12 if withmodes else 8, 3.2))
     for d in dscales:
         rs = sorted((r for r in results if r["dscale"] == d), key=lambda r: r["freq"])
         f = [r["freq"] for r in rs]
@@ -181,6 +269,10 @@ def figures(results, outdir):
     axes[0].axhline(3, color="grey", lw=0.8)
     axes[0].set_ylabel("peaks (localised: >= 3)")
     axes[1].set_ylabel("IPR of |a_x| over its trend")
+    if withmodes:
+        axes[2].loglog([r["freq"] for r in withmodes],
+                       [r["modes"]["density"] for r in withmodes], "k.-")
+        axes[2].set_ylabel("modal density (modes per Hz)")
     for ax in axes:
         ax.set_xlabel("f (Hz)")
     axes[0].legend(fontsize=7, title="damping")
@@ -193,6 +285,8 @@ def report(scan, points, D):
     for d, f in points:
         g = response_grid(scan.dump(map_name(d, f)), D)
         results.append(dict(dscale=d, freq=f, measures=measures(g, D)))
+        if scan.nmodes_of(d):
+            results[-1]["modes"] = modal_density(scan.modes(map_name(d, f)), f)
     lines = ["# Linear frequency response of %s" % scan.restart, "",
              "compute linear/response (inputs/in.response) of the static state, the left wall "
              "driven in x at 0.5 g; localisation of |a_x| as Sec. IV measures it "
@@ -202,12 +296,83 @@ def report(scan, points, D):
                                        results[0]["measures"]["detectors"].items())), ""]
     for d in sorted({d for d, _ in points}):
         lines += table(results, d) + [""]
+    if any("modes" in r for r in results):
+        lines += modes_table(results) + [""]
     with open(os.path.join(scan.outdir, "scan.md"), "w") as out:
         out.write("\n".join(lines))
     with open(os.path.join(scan.outdir, "scan.json"), "w") as out:
         json.dump(results, out, indent=1)
     figures(results, scan.outdir)
     return results
+
+
+def against(scan, results, others, D):
+    """This scan against the scans of rearranged packings in OTHERS (their
+    maps of the same points): DIR/against.md, .json, .png."""
+    rows = []
+    for other in others:
+        for r in results:
+            path = os.path.join(other, "maps", map_name(r["dscale"], r["freq"]) + ".dump")
+            if not os.path.exists(path):
+                raise io.BadInput("%s: no map at %g Hz, damping x %g (scan it with the same "
+                                  "--freqs and --damping)" % (path, r["freq"], r["dscale"]))
+            g = response_grid(scan.dump(map_name(r["dscale"], r["freq"])), D)
+            h = response_grid(path, D)
+            rows.append(dict(other=other, dscale=r["dscale"], freq=r["freq"],
+                             detectors={n: v["amplitude"] for n, v in
+                                        measures(h, D)["detectors"].items()},
+                             **rearranged(g, h)))
+    lines = ["# %s against rearranged packings" % scan.restart, "",
+             "Per frequency: the complex correlation of the x response maps over the interior "
+             "beads (1: the same map) and the median over the beads of |ln(|a_x'| / |a_x|)| "
+             "(a bead's typical change, as a factor e^m); per detector and damping the "
+             "correlation of ln |a_x| over the frequencies.", ""]
+    summary = []
+    for other in others:
+        for d in sorted({r["dscale"] for r in results}):
+            ours = sorted((r for r in results if r["dscale"] == d), key=lambda r: r["freq"])
+            theirs = sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
+                            key=lambda r: r["freq"])
+            det = detector_correlation(
+                [{n: v["amplitude"] for n, v in r["measures"]["detectors"].items()} for r in ours],
+                [r["detectors"] for r in theirs])
+            summary.append(dict(other=other, dscale=d, detector_correlation=det))
+            lines += ["### %s, damping x %g" % (other, d), "",
+                      "detectors' ln |a_x| correlated over frequency: " +
+                      ", ".join("%s %.3f" % kv for kv in det.items()), "",
+                      "| f (Hz) | map correlation | median bead change | " +
+                      " | ".join("|a_x'| / |a_x| %s" % n for n in DETECTORS) + " |",
+                      "|---" * (3 + len(DETECTORS)) + "|"]
+            for o, t in zip(ours, theirs):
+                lines.append("| %g | %.4f | %.3g | %s |" % (
+                    t["freq"], t["correlation"], t["median_log_change"], " | ".join(
+                        "%.3g" % (t["detectors"][n] / o["measures"]["detectors"][n]["amplitude"])
+                        for n in DETECTORS)))
+            lines.append("")
+    with open(os.path.join(scan.outdir, "against.md"), "w") as out:
+        out.write("\n".join(lines))
+    with open(os.path.join(scan.outdir, "against.json"), "w") as out:
+        json.dump(dict(rows=rows, summary=summary), out, indent=1)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
+    for other in others:
+        for d in sorted({r["dscale"] for r in results}):
+            rs = sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
+                        key=lambda r: r["freq"])
+            label = "%s, x %g" % (os.path.basename(os.path.normpath(other)), d)
+            axes[0].semilogx([r["freq"] for r in rs], [r["correlation"] for r in rs], ".-",
+                             label=label)
+            axes[1].semilogx([r["freq"] for r in rs], [r["median_log_change"] for r in rs], ".-")
+    axes[0].set_ylabel("map correlation")
+    axes[1].set_ylabel("median |ln(a'/a)| per bead")
+    for ax in axes:
+        ax.set_xlabel("f (Hz)")
+    axes[0].legend(fontsize=6)
+    fig.savefig(os.path.join(scan.outdir, "against.png"), dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return rows, summary
 
 
 def numbers(text):
@@ -226,6 +391,11 @@ def main():
     ap.add_argument("--damping", type=lambda t: [float(v) for v in t.split(",")], default=[1.0],
                     metavar="LIST", help="scales of gamma_n, gamma_s (comma-separated, >= 0; "
                     "default 1)")
+    ap.add_argument("--modes", type=int, default=0, metavar="N",
+                    help="the N modes nearest each frequency, with the first damping's maps: "
+                    "the modal density (default 0: none; N >= 2)")
+    ap.add_argument("--against", nargs="+", default=[], metavar="DIR",
+                    help="scans of rearranged packings to compare with (same points)")
     ap.add_argument("--out", default="scan", metavar="DIR", help="output directory (default scan)")
     ap.add_argument("--jobs", type=cli.count, default=2, help="LAMMPS runs at a time (default 2)")
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp_granwave"),
@@ -233,6 +403,11 @@ def main():
     a = ap.parse_args()
     if any(not (d >= 0 and np.isfinite(d)) for d in a.damping):
         ap.error("--damping scales must be finite and >= 0")
+    if a.modes == 1 or a.modes < 0:
+        ap.error("--modes: N >= 2 modes make a density (0: none), not %d" % a.modes)
+    for other in a.against:
+        if not os.path.isdir(os.path.join(other, "maps")):
+            ap.error("--against %s: not a scan's directory (no maps/)" % other)
     try:
         freqs = a.freqs or frequencies(a.fmin, a.fmax, a.n)
     except ValueError as e:
@@ -242,11 +417,14 @@ def main():
                           % a.restart)
     D = io.inputs_params("in.params")["D"]
     points = [(d, f) for d in a.damping for f in freqs]
-    scan = Scan(a.restart, a.out, a.lmp, a.jobs)
+    scan = Scan(a.restart, a.out, a.lmp, a.jobs, a.modes, a.damping[0])
     try:
         scan.run(points)
     except RuntimeError as e:
         raise io.BadInput(str(e))
-    report(scan, points, D)
+    results = report(scan, points, D)
     print("scan: %s" % os.path.join(a.out, "scan.md"))
+    if a.against:
+        against(scan, results, a.against, D)
+        print("scan: %s" % os.path.join(a.out, "against.md"))
     return 0

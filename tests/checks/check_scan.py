@@ -5,11 +5,16 @@ Planted maps on the real geometry (odd rows offset by D/2, the driven wall
 at 0.5 g, the far wall held in x): a smooth standing-wave response is not
 localised (0 peaks), the same with four planted spots of two beads at 5 x
 is (4 peaks), and the detectors read back the planted values; the
-frequency grid at its edges. Then on a static 16 x 8 packing:
-inputs/in.response equals compute linear/response of the same state by
-another deck (tests/decks/linear_state.lmp) to the dump's digits, serial
-and np 2; without damping (dscale 0) every phase is 0 or pi; tools/scan
-writes its table and makes nothing again when rerun.
+frequency grid at its edges; the rearrangement measures (a map against
+itself, against itself scaled by 2, against the same with its spots moved).
+Then on a static 16 x 8 packing: inputs/in.response equals compute
+linear/response of the same state by another deck
+(tests/decks/linear_state.lmp) to the dump's digits, serial and np 2;
+without damping (dscale 0) every phase is 0 or pi; tools/scan writes its
+table and makes nothing again when rerun; --modes gives the density of
+inputs/in.modes' modes near the same frequency; in.static -var jitter
+finds an equilibrium again, and --against compares a scan with the
+jittered packing's and with itself (correlation 1).
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -63,6 +68,24 @@ def check_planted(tmp):
     assert results["spots"]["n_peaks"] == 4 and results["spots"]["localised"]
     assert results["spots"]["residual_ipr"] > results["smooth"]["residual_ipr"]
 
+    # rearrangement measures on the same grids
+    g = scan.response_grid(os.path.join(tmp, "smooth.dump"), D)
+    h = scan.response_grid(os.path.join(tmp, "spots.dump"), D)
+    same = scan.rearranged(g, g)
+    twice = scan.rearranged(g, dict(g, ax_amp=2 * g["ax_amp"]))
+    moved = scan.rearranged(h, dict(h, ax_amp=np.roll(h["ax_amp"], 7, axis=1)))
+    print("rearranged: itself %.12f / %.3g, x 2 %.12f / %.6f, spots moved %.4f / %.3g"
+          % (same["correlation"], same["median_log_change"], twice["correlation"],
+             twice["median_log_change"], moved["correlation"], moved["median_log_change"]))
+    assert abs(same["correlation"] - 1) < 1e-12 and same["median_log_change"] == 0
+    assert abs(twice["correlation"] - 1) < 1e-12
+    assert abs(twice["median_log_change"] - np.log(2)) < 1e-12
+    assert moved["correlation"] < 0.99 and moved["median_log_change"] > 0.05
+    amps = [{n: a for n in scan.DETECTORS} for a in (1.0, 3.0, 2.0, 5.0)]
+    assert all(abs(c - 1) < 1e-12 for c in scan.detector_correlation(amps, amps).values())
+    flipped = [{n: 1 / r[n] for n in r} for r in amps]
+    assert all(abs(c + 1) < 1e-12 for c in scan.detector_correlation(amps, flipped).values())
+
     assert scan.frequencies(10, 1000, 5) == [10.0, 31.62, 100.0, 316.2, 1000.0]
     for bad in ((100, 10, 5), (10, 1000, 1), (0, 10, 5)):
         try:
@@ -97,16 +120,44 @@ def check_deck(tmp):
     print("dscale 0: largest |sin(phase)| %.3g (in phase or against it)" % off)
     assert off < 1e-9, off
 
-    tool = [sys.executable, os.path.join(os.path.dirname(inputs), "tools", "scan"),
-            os.path.join(tmp, "static.restart"), "--freqs", "80,300", "--out",
-            os.path.join(tmp, "sc"), "--lmp", dc.LMP]
-    first = subprocess.run(tool, capture_output=True, text=True, check=True).stdout
-    again = subprocess.run(tool, capture_output=True, text=True, check=True).stdout
+    def tool(restart, out, *extra):
+        return subprocess.run([sys.executable, os.path.join(os.path.dirname(inputs), "tools",
+                                                            "scan"),
+                               os.path.join(tmp, restart), "--freqs", "80,300", "--out",
+                               os.path.join(tmp, out), "--lmp", dc.LMP] + list(extra),
+                              capture_output=True, text=True, check=True).stdout
+    first = tool("static.restart", "sc", "--modes", "4")
+    again = tool("static.restart", "sc", "--modes", "4")
     assert "2 to make" in first and "0 to make, 2 reused" in again, (first, again)
     rows = json.load(open(os.path.join(tmp, "sc", "scan.json")))
     assert [r["freq"] for r in rows] == [80.0, 300.0]
     assert "| 300 |" in open(os.path.join(tmp, "sc", "scan.md")).read()
     print("tools/scan: 2 maps made, then 0 made and 2 reused")
+    # the modal density from the modes in.modes finds near the same frequency
+    dc.run(os.path.join(inputs, "in.modes"), tmp, 1, inputs=inputs, freq=80, nmodes=4,
+           out="m80", **{"in": "static.restart"})
+    f, _ = scan.read_table(os.path.join(tmp, "m80.near.txt"))
+    want = 3 / (f.max() - f.min())
+    got = rows[0]["modes"]["density"]
+    print("modal density at 80 Hz: %.9g per Hz, in.modes' 4 modes %.9g" % (got, want))
+    assert abs(got - want) < 1e-9 * want and rows[0]["modes"]["n"] == 4
+    assert min(abs(f - rows[0]["modes"]["nearest"])) < 1e-9 * f.max()
+
+    # a slight rearrangement: jittered by 1e-8 m and minimised again
+    log = dc.run(os.path.join(inputs, "in.static"), tmp, 1, inputs=inputs, jitter=1e-8, seed=7,
+                 out="jittered.restart", **{"in": "static.restart"})
+    assert "\nWARNING: in.static" not in log and "\nstatic: largest force" in log, log[-800:]
+    tool("jittered.restart", "sc_j")
+    tool("static.restart", "sc", "--against", os.path.join(tmp, "sc_j"), os.path.join(tmp, "sc"))
+    res = json.load(open(os.path.join(tmp, "sc", "against.json")))["rows"]
+    itself = [r for r in res if r["other"] == os.path.join(tmp, "sc")]
+    jittered = [r for r in res if r["other"] == os.path.join(tmp, "sc_j")]
+    print("against: itself %s, jittered %s" % (
+        ["%.12f" % r["correlation"] for r in itself],
+        ["%.9f / %.3g" % (r["correlation"], r["median_log_change"]) for r in jittered]))
+    assert len(itself) == len(jittered) == 2
+    assert all(abs(r["correlation"] - 1) < 1e-12 and r["median_log_change"] == 0 for r in itself)
+    assert all(0 < r["correlation"] <= 1 + 1e-12 for r in jittered)
 
 
 with tempfile.TemporaryDirectory() as tmp:
