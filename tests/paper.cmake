@@ -60,7 +60,8 @@ granwave_error_cases(drive_error drive_bad.lmp
     "window_too_long|window = 99 cycles of a 2-cycle drive. use -var window 1 or less|window=99"
     "window_zero|window = 0 cycles of a 2-cycle drive|window=0"
     "resume|resume must be no .* or yes .*, not maybe|window=1|resume=maybe"
-    "dispevery|samples every 7 steps, but its windows end at steps 10000, 10000 and 20000|window=1|dispevery=7")
+    "dispevery|samples every 7 steps, but its windows end at steps 20000, 20000 and 40000|window=1|dispevery=7"
+    "resume_dt|in.drive: the drive restart drive_bad.pack was made at dt .* s, not 5e-7 s. resume it with -var dt|window=1|resume=yes")
 # inputs/in.linear against the response of the state its drive starts from
 # (not of the driven state at its last step), serial and np 2.
 granwave_deck_check(linear_deck check_linear_deck.py ${PROJECT_SOURCE_DIR}/inputs)

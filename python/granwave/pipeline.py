@@ -68,7 +68,8 @@ SIZES = {
 }
 AMPLITUDES = (0.005, 0.01, 0.02, 0.04)   # Fig. 4, in D
 POLY_P = inputs_params("in.packing")["P"]
-DT = inputs_params("in.params")["dt"]      # of the pulses and drives; in.equilibrate: its own
+DT = inputs_params("in.params")["dt"]      # of the pulses; in.equilibrate: its own
+DRIVE_DT = inputs_params("in.drive")["dt"]
 
 
 def packing_name(disperse, nx, ny, g):
@@ -136,7 +137,7 @@ def tasks(size):
         pack = packing(disperse, s["DNX"], s["DNY"], G)
         name = drive_name(pack)
         out[name] = Task(name, "in.drive", name + ".dump", [pack], s["DNX"] * s["DNY"],
-                         round(s["duration"] / DT), resume=name + ".restart",
+                         round(s["duration"] / DRIVE_DT), resume=name + ".restart",
                          duration=s["duration"], window=s["window"], out=name,
                          **{"in": pack + ".eq"})
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]

@@ -260,7 +260,7 @@ def drives(out, size, sc, res, maps=False):
         cycles = meta["window_cycles"]
         res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, FREQ),
                                    window_cycles=cycles, network=meta["network"],
-                                   run=dict(meta["run"], name=name))
+                                   run=dict(meta["run"], name=name), dt=float(meta["dt"]))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * FREQ) - cycles,
             round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ), FREQ)
@@ -507,11 +507,14 @@ def markdown(size, sc, res, figs, timings):
     lines = [
         "# granwave: S. Melin, PRE 49, 2353 (1994), `%s` run" % size, "",
         "Pulses on %d x %d packings (half height %d x %d), drives on %d x %d over %g s; "
-        "D = %g mm, Y = %g Pa, dt = %g s (doc/calibration.md; the drive's error against "
-        "its time step: doc/accuracy.md). All numbers below were "
+        "D = %g mm, Y = %g Pa (doc/calibration.md), time step %g s for the pulses and %s s "
+        "for the drives (the drive's lock-in maps within 1e-3 of a run at a quarter of "
+        "the step at 5e-7 s, 2.2e-3 off at 1e-6 s: doc/accuracy.md). All numbers below were "
         "measured by this run (tools/paper %s); the paper's own values are qualitative."
         % (sc["NX"], sc["NY"], sc["NX"], sc["NY"] // 2, sc["DNX"], sc["DNY"], sc["duration"],
-           D * 1e3, res["Y"], res["dt"], size), "",
+           D * 1e3, res["Y"], res["dt"],
+           " and ".join(sorted({"%g" % res[k]["dt"] for k in ("drive_mono", "drive_poly")})),
+           size), "",
         "Front velocity of a row: fix front/speed's least-squares slope of the front "
         "position (compute wave/front: the bead of maximum kinetic + elastic energy above the "
         "static one) while the front is in 20-80 %% of the width. Depth h = rows above x "
