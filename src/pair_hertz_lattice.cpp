@@ -30,6 +30,17 @@ using namespace LAMMPS_NS;
 using granwave::hertz_contact;
 using granwave::hertz_energy;
 
+namespace {
+// the largest Hertz constant pair_coeff takes, 1e14 Pa in the pressure
+// unit of the unit style (0: no bound, for lj and the atomic styles)
+double max_Y(const char *units)
+{
+  if (strcmp(units, "si") == 0) return 1e14;
+  if (strcmp(units, "cgs") == 0) return 1e15;    // dyne/cm^2
+  return 0.0;
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 PairHertzLattice::PairHertzLattice(LAMMPS *lmp) :
@@ -297,7 +308,15 @@ void PairHertzLattice::coeff(int narg, char **arg)
   const double Y_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double gamma_n_one = utils::numeric(FLERR, arg[3], false, lmp);
   const double gamma_s_one = utils::numeric(FLERR, arg[4], false, lmp);
-  if (Y_one <= 0.0) error->all(FLERR, "Incorrect args for pair coefficients: Y must be > 0");
+  if (!(Y_one > 0.0)) error->all(FLERR, "Incorrect args for pair coefficients: Y must be > 0");
+  // a bound far above any solid (diamond: about 1e12 Pa); 1e300 Pa ran to
+  // nan forces within a step unless fix stability/guard stopped it
+  const double bound = max_Y(update->unit_style);
+  if (bound > 0.0 && Y_one > bound)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: Y = {:.6g} is above {:.0g} ({} units), "
+               "1e14 Pa, stiffer than any solid (diamond: about 1e12 Pa)",
+               Y_one, bound, update->unit_style);
   if (gamma_n_one < 0.0 || gamma_s_one < 0.0)
     error->all(FLERR, "Incorrect args for pair coefficients: gamma_n, gamma_s must be >= 0");
 

@@ -25,6 +25,7 @@ granwave_error_cases(pair_hertz_lattice hertz_lattice_bad.lmp
     "coeff_missing|Incorrect args for pair coeff|coeffs=* * 1e8 2e4"
     "coeff_extra|Incorrect args for pair coeff|coeffs=* * 1e8 2e4 1e4 1"
     "negative_Y|Y must be > 0|coeffs=* * -1e8 2e4 1e4"
+    "absurd_Y|Y = 1e.300 is above 1e.14 .si units., 1e14 Pa, stiffer than any solid|coeffs=* * 1e300 2e4 1e4"
     "negative_gamma_n|gamma_n, gamma_s must be >= 0|coeffs=* * 1e8 -2 1"
     "negative_gamma_s|gamma_n, gamma_s must be >= 0|coeffs=* * 1e8 2 -1"
     "unknown_keyword|Unknown pair_style hertz/lattice keyword: cutoff|pairopts=cutoff 1"
