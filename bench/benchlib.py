@@ -27,14 +27,25 @@ def lammps(lmp, deck, log, variables, nproc=1, timed=False):
                                    prefix=["/usr/bin/time", "-v"] if timed else ())
 
 
+class RunFailed(SystemExit):
+    """A LAMMPS run of a bench failed: stops the bench with the tail of its
+    log unless the bench catches it; error is the log's last ERROR line."""
+
+    def __init__(self, message, error):
+        super().__init__(message)
+        self.error = error
+
+
 def sh(cmd, cwd, log):
-    """Run cmd in cwd; on failure print the tail of its log and stop."""
+    """Run cmd in cwd; on failure raise RunFailed with the tail of its log."""
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
     if proc.returncode != 0:
         text = open(os.path.join(cwd, log)).read() if os.path.exists(os.path.join(cwd, log)) else ""
-        sys.exit("failed (%d): %s\n%s\n%s\n%s" % (proc.returncode, " ".join(cmd),
-                                                  proc.stdout[-1500:], proc.stderr[-1500:],
-                                                  text[-1500:]))
+        errors = [line for line in text.splitlines() if line.startswith("ERROR")]
+        raise RunFailed("failed (%d): %s\n%s\n%s\n%s" % (proc.returncode, " ".join(cmd),
+                                                         proc.stdout[-1500:], proc.stderr[-1500:],
+                                                         text[-1500:]),
+                        errors[-1] if errors else "exit %d" % proc.returncode)
     return proc
 
 
@@ -48,11 +59,14 @@ def ensure_launcher(lmp):
                    stdout=subprocess.DEVNULL)
 
 
-def ensure_scene(lmp, work, nx, ny, disperse, engine="stock", nproc=1):
+def ensure_scene(lmp, work, nx, ny, disperse, engine="stock", nproc=1, tmax=None):
     """The equilibrated nx x ny packing (inputs/in.packing + in.equilibrate
     with ENGINE, on nproc ranks), made once and cached in work under a name
     that holds the decks' digest (and the ranks, if more than one: the
-    settled state differs from the serial one by round-off)."""
+    settled state differs from the serial one by round-off). With TMAX (s)
+    the equilibration stops there, settled or not (tall packings settle
+    slowly: 512 x 512 is still at 1.6e-12 J per bead after 0.2 s), and
+    its state is the scene."""
     digest = hashlib.sha1()
     for deck in ("in.params", "in.packing", "in.equilibrate", "in.engine"):
         with open(os.path.join(INPUTS, deck), "rb") as f:
@@ -60,6 +74,7 @@ def ensure_scene(lmp, work, nx, ny, disperse, engine="stock", nproc=1):
     tag = ("" if disperse == "mono" else "_" + disperse) + ("" if engine == "stock" else
                                                              "_" + engine)
     tag += "_np%d" % nproc if nproc > 1 else ""
+    tag += "_t%g" % tmax if tmax else ""
     scene = os.path.join(work, "scene_%dx%d%s_%s.restart" % (nx, ny, tag, digest.hexdigest()[:10]))
     if os.path.exists(scene):
         return scene
@@ -69,11 +84,27 @@ def ensure_scene(lmp, work, nx, ny, disperse, engine="stock", nproc=1):
     sh(lammps(lmp, os.path.join(INPUTS, "in.packing"), pack + ".log",
               dict(inputs=INPUTS, disperse=disperse, NX=nx, NY=ny, out=pack), nproc), work,
        pack + ".log")
-    sh(lammps(lmp, os.path.join(INPUTS, "in.equilibrate"), pack + ".eq.log",
-              dict(inputs=INPUTS, engine=engine, out=scene + ".tmp", **{"in": pack}), nproc),
-       work, pack + ".eq.log")
+    variables = dict(inputs=INPUTS, engine=engine, out=scene + ".tmp", **{"in": pack})
+    cmd = lammps(lmp, os.path.join(INPUTS, "in.equilibrate"), pack + ".eq.log",
+                 dict(variables, tmax=tmax) if tmax else variables, nproc)
+    if tmax:
+        # in.equilibrate writes its state and stops with 'not settled' at tmax
+        subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+        if not os.path.exists(scene + ".tmp"):
+            sh(cmd, work, pack + ".eq.log")
+    else:
+        sh(cmd, work, pack + ".eq.log")
     os.rename(scene + ".tmp", scene)
     return scene
+
+
+def scene_energy(scene):
+    """The kinetic energy per bead (J) at the end of a scene's equilibration
+    (its .pack.eq.log beside it): settled or how far from it."""
+    base = os.path.basename(scene)
+    log = os.path.join(os.path.dirname(scene), base[:base.rindex("_")] + ".pack.eq.log")
+    found = re.findall(r"KE per bead (\S+) J", open(log).read()) if os.path.exists(log) else []
+    return float(found[-1]) if found else float("nan")
 
 
 def runs(text):
