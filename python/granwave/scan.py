@@ -24,8 +24,8 @@ lattice undamped), their density (N - 1) / (f_N - f_1) in modes per Hz and
 the distance to the nearest mode.
 
 --against DIR compares this scan with the scans of rearranged packings in
-the DIRs (the same lattice sites: other poly seeds, jittered mono; made with
-the same frequencies and dampings): per frequency the complex correlation
+the DIRs (the same lattice sites: other poly seeds, jittered mono), at the
+frequencies and dampings both have: per frequency the complex correlation
 of the x response maps over the interior beads and the median factor by
 which a bead's |a_x| changes, and per detector the correlation of
 ln |a_x| over the frequencies. Writes DIR/against.md and .json and
@@ -311,11 +311,13 @@ def against(scan, results, others, D):
     maps of the same points): DIR/against.md, .json, .png."""
     rows = []
     for other in others:
-        for r in results:
+        common = [r for r in results if os.path.exists(
+            os.path.join(other, "maps", map_name(r["dscale"], r["freq"]) + ".dump"))]
+        if not common:
+            raise io.BadInput("%s: no map at this scan's frequencies and dampings (scan it "
+                              "with the same --freqs and --damping)" % other)
+        for r in common:
             path = os.path.join(other, "maps", map_name(r["dscale"], r["freq"]) + ".dump")
-            if not os.path.exists(path):
-                raise io.BadInput("%s: no map at %g Hz, damping x %g (scan it with the same "
-                                  "--freqs and --damping)" % (path, r["freq"], r["dscale"]))
             g = response_grid(scan.dump(map_name(r["dscale"], r["freq"])), D)
             h = response_grid(path, D)
             rows.append(dict(other=other, dscale=r["dscale"], freq=r["freq"],
@@ -329,10 +331,12 @@ def against(scan, results, others, D):
              "correlation of ln |a_x| over the frequencies.", ""]
     summary = []
     for other in others:
-        for d in sorted({r["dscale"] for r in results}):
-            ours = sorted((r for r in results if r["dscale"] == d), key=lambda r: r["freq"])
+        for d in sorted({r["dscale"] for r in rows if r["other"] == other}):
             theirs = sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
                             key=lambda r: r["freq"])
+            compared = {r["freq"] for r in theirs}
+            ours = sorted((r for r in results if r["dscale"] == d and r["freq"] in compared),
+                          key=lambda r: r["freq"])
             det = detector_correlation(
                 [{n: v["amplitude"] for n, v in r["measures"]["detectors"].items()} for r in ours],
                 [r["detectors"] for r in theirs])
@@ -358,7 +362,7 @@ def against(scan, results, others, D):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
     for other in others:
-        for d in sorted({r["dscale"] for r in results}):
+        for d in sorted({r["dscale"] for r in rows if r["other"] == other}):
             rs = sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
                         key=lambda r: r["freq"])
             label = "%s, x %g" % (os.path.basename(os.path.normpath(other)), d)
