@@ -14,7 +14,10 @@ without damping (dscale 0) every phase is 0 or pi; tools/scan writes its
 table and makes nothing again when rerun; --modes gives the density of
 inputs/in.modes' modes near the same frequency; in.static -var jitter
 finds an equilibrium again, and --against compares a scan with the
-jittered packing's and with itself (correlation 1).
+jittered packing's and with itself (correlation 1); Y x 8 is the same
+response at twice the frequency with twice the damping (Hertz contacts
+under a fixed weight: stiffness ~ Y^(2/3), so omega ~ Y^(1/3)), to the
+static overlaps' change of the geometry.
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -158,6 +161,21 @@ def check_deck(tmp):
     assert len(itself) == len(jittered) == 2
     assert all(abs(r["correlation"] - 1) < 1e-12 and r["median_log_change"] == 0 for r in itself)
     assert all(0 < r["correlation"] <= 1 + 1e-12 for r in jittered)
+
+    # Y scaled: the response at f of Y is the response at 2 f of 8 Y with the
+    # damping rates doubled (the accelerations, at the same 0.5 g drive)
+    Y = io.inputs_params("in.params")["Y"]
+    dc.run(os.path.join(inputs, "in.static"), tmp, 1, inputs=inputs, Y=8 * Y,
+           out="static8.restart", **{"in": "static.restart"})
+    dc.run(os.path.join(inputs, "in.response"), tmp, 1, out="f1.dump", **common)
+    dc.run(os.path.join(inputs, "in.response"), tmp, 1, out="f2.dump", Y=8 * Y, dscale=2,
+           **dict(common, freq=2 * common["freq"], **{"in": "static8.restart"}))
+    _, r1 = io.read_dump(os.path.join(tmp, "f1.dump"))
+    _, r2 = io.read_dump(os.path.join(tmp, "f2.dump"))
+    a, b = complex_maps(r1, "c_lin"), complex_maps(r2, "c_lin")
+    diff = np.abs(a - b).max() / np.abs(a).max()
+    print("Y x 8 at 2 f, damping x 2, against Y at f: %.3g of the largest amplitude" % diff)
+    assert diff < 1e-2, diff
 
 
 with tempfile.TemporaryDirectory() as tmp:
