@@ -1,0 +1,48 @@
+"""The poly time-domain drive at damping x 0.01 (1.28 s, windows of 8
+cycles) measured as Sec. IV measures the full run's drive, beside the
+linear response of its starting state at the same damping."""
+import os
+import sys
+import numpy as np
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+RUN = sys.argv[1]    # the directory of the drive and the linear response
+from granwave import drive as dr, io, scan, report
+D = 1e-3
+NX = 256
+out = {}
+grids = {}
+# the lattice geometry of the measures from the drive's start (the window
+# ends' positions minus the displacement): at x 0.01 surface beads hop up to 1 D
+for w, suffix in (("early", ".early.dump"), ("prev", ".prev.dump"), ("last", ".dump")):
+    path = os.path.join(RUN, "drive_poly_d0.01" + suffix)
+    _, d = io.read_dump(path)
+    d["x"] = d["x"] - d["c_disp[1]"]
+    d["y"] = d["y"] - d["c_disp[2]"]
+    grids[w] = dr.lockin_maps(d, NX, path, w == "last")
+last, prev, early = grids["last"], grids["prev"], grids["early"]
+for name, g in (("last", last), ("prev", prev), ("early", early)):
+    p = dr.peaks(g["ax_amp"], g["x"], g["y"], D)
+    print("%s window: %d x peaks (%s), share %.3g, irregularity %.3g, IPR %.3g" % (
+        name, p["n_peaks"], dr.rule_localised(p)[0], p["share"], p["irregularity"], p["ipr"]))
+py = dr.peaks(last["ay_amp"], last["x"], last["y"], D)
+print("last window y: %d peaks, irregularity %.3g" % (py["n_peaks"], py["irregularity"]))
+s = dr.map_similarity(prev, last)
+print("standing (prev vs last): amplitude corr %.4f, phase cos %.4f -> %s" % (
+    s["amplitude_corr"], s["phase_cos"], dr.rule_standing(s)[0]))
+s2 = dr.map_similarity(early, last)
+print("early vs last: amplitude corr %.4f, phase cos %.4f" % (s2["amplitude_corr"], s2["phase_cos"]))
+print("decline x far/near %.3g" % dr.decline(last["ax_amp"])["far_near"])
+# against the linear response of the starting state, same damping
+lin = scan.response_grid(os.path.join(RUN, "lin_eq_d0.01.dump"), D)
+a = dr.interior(last["ax_amp"] * np.exp(1j * last["ax_phase"]))
+b = scan.complex_x(lin)
+print("drive vs linear response (starting state, x 0.01): complex correlation %.4f" %
+      (abs(np.vdot(a, b)) / (np.linalg.norm(a) * np.linalg.norm(b))))
+pl = dr.peaks(lin["ax_amp"], lin["x"], lin["y"], D)
+print("linear response of the starting state: %d peaks, irregularity %.3g" % (pl["n_peaks"], pl["irregularity"]))
+# the full run's poly drive (decks' damping), from the committed maps
+w, course, bonds, meta = report.load_maps(os.path.join(ROOT, "doc", "figures", "full", "maps", "drive_poly.npz"))
+g = report.drive_grids(w, meta, NX, lambda k: k)
+pf = dr.peaks(g["last"]["ax_amp"], g["last"]["x"], g["last"]["y"], D)
+print("full run's poly drive (decks' damping): %d peaks, irregularity %.3g" % (pf["n_peaks"], pf["irregularity"]))
