@@ -61,6 +61,11 @@ def map_name(dscale, freq):
     return "d%g_f%g" % (dscale, freq)
 
 
+def map_dump(outdir, dscale, freq):
+    """The response map of (dscale, freq) in a scan's directory OUTDIR"""
+    return os.path.join(outdir, "maps", map_name(dscale, freq) + ".dump")
+
+
 def response_grid(path, D):
     """A response dump of in.response on the lattice grid [row, column]:
     x, y and the x, y acceleration amplitude and phase; a BadInput naming
@@ -81,21 +86,27 @@ def response_grid(path, D):
     return g
 
 
+def detectors(g):
+    """The response of a grid at the DETECTORS beads: {name: row, column,
+    amplitude, phase}."""
+    nr, nc = g["ax_amp"].shape
+    out = {}
+    for name, (fr, fc) in DETECTORS.items():
+        r, c = int(round(fr * (nr - 1))), int(round(fc * (nc - 1)))
+        out[name] = dict(row=r, column=c, amplitude=float(g["ax_amp"][r, c]),
+                         phase=float(g["ax_phase"][r, c]))
+    return out
+
+
 def measures(g, D):
     """The localisation measures and the detectors of one response grid."""
     p = drive.peaks(g["ax_amp"], g["x"], g["y"], D)
     a = drive.interior(g["ax_amp"])
     residual = a / drive.local_trend(a)
-    nr, nc = g["ax_amp"].shape
-    detectors = {}
-    for name, (fr, fc) in DETECTORS.items():
-        r, c = int(round(fr * (nr - 1))), int(round(fc * (nc - 1)))
-        detectors[name] = dict(row=r, column=c, amplitude=float(g["ax_amp"][r, c]),
-                               phase=float(g["ax_phase"][r, c]))
     verdict, why = drive.rule_localised(p)
     return dict(n_peaks=p["n_peaks"], peak_share=p["share"], irregularity=p["irregularity"],
                 ipr=p["ipr"], residual_ipr=drive.ipr(residual),
-                far_near=drive.decline(g["ax_amp"])["far_near"], detectors=detectors,
+                far_near=drive.decline(g["ax_amp"])["far_near"], detectors=detectors(g),
                 localised=verdict == drive.AGREES, rule=why)
 
 
@@ -159,8 +170,8 @@ class Scan:
                            decks={d: pipeline.file_hash(os.path.join(INPUTS, d))
                                   for d in pipeline.deck_files(INPUTS, "in.response")})
 
-    def dump(self, name):
-        return os.path.join(self.outdir, "maps", name + ".dump")
+    def dump(self, dscale, freq):
+        return map_dump(self.outdir, dscale, freq)
 
     def modes(self, name):
         return os.path.join(self.outdir, "maps", name + ".modes.txt")
@@ -174,7 +185,8 @@ class Scan:
 
     def done(self, dscale, freq):
         name = map_name(dscale, freq)
-        return self.made.get(name) == self.source_of(dscale) and os.path.exists(self.dump(name))
+        return self.made.get(name) == self.source_of(dscale) and os.path.exists(
+            self.dump(dscale, freq))
 
     def make(self, dscale, freq):
         name = map_name(dscale, freq)
@@ -183,7 +195,8 @@ class Scan:
                                       {"inputs": INPUTS, "in": os.path.abspath(self.restart),
                                        "freq": freq, "dscale": dscale,
                                        "nmodes": self.nmodes_of(dscale),
-                                       "modesout": self.modes(name), "out": self.dump(name)})
+                                       "modesout": self.modes(name),
+                                       "out": self.dump(dscale, freq)})
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             tail = open(log).read()[-1500:] if os.path.exists(log) else proc.stdout[-1500:]
@@ -283,7 +296,7 @@ def figures(results, outdir):
 def report(scan, points, D):
     results = []
     for d, f in points:
-        g = response_grid(scan.dump(map_name(d, f)), D)
+        g = response_grid(scan.dump(d, f), D)
         results.append(dict(dscale=d, freq=f, measures=measures(g, D)))
         if scan.nmodes_of(d):
             results[-1]["modes"] = modal_density(scan.modes(map_name(d, f)), f)
@@ -309,21 +322,20 @@ def report(scan, points, D):
 def against(scan, results, others, D):
     """This scan against the scans of rearranged packings in OTHERS (their
     maps of the same points): DIR/against.md, .json, .png."""
-    rows = []
+    rows, ours = [], {}
     for other in others:
-        common = [r for r in results if os.path.exists(
-            os.path.join(other, "maps", map_name(r["dscale"], r["freq"]) + ".dump"))]
+        common = [(r["dscale"], r["freq"]) for r in results
+                  if os.path.exists(map_dump(other, r["dscale"], r["freq"]))]
         if not common:
             raise io.BadInput("%s: no map at this scan's frequencies and dampings (scan it "
                               "with the same --freqs and --damping)" % other)
-        for r in common:
-            path = os.path.join(other, "maps", map_name(r["dscale"], r["freq"]) + ".dump")
-            g = response_grid(scan.dump(map_name(r["dscale"], r["freq"])), D)
-            h = response_grid(path, D)
-            rows.append(dict(other=other, dscale=r["dscale"], freq=r["freq"],
-                             detectors={n: v["amplitude"] for n, v in
-                                        measures(h, D)["detectors"].items()},
-                             **rearranged(g, h)))
+        for d, f in common:
+            if (d, f) not in ours:
+                ours[(d, f)] = response_grid(scan.dump(d, f), D)
+            h = response_grid(map_dump(other, d, f), D)
+            rows.append(dict(other=other, dscale=d, freq=f,
+                             detectors={n: v["amplitude"] for n, v in detectors(h).items()},
+                             **rearranged(ours[(d, f)], h)))
     lines = ["# %s against rearranged packings" % scan.restart, "",
              "Per frequency: the complex correlation of the x response maps over the interior "
              "beads (1: the same map) and the median over the beads of |ln(|a_x'| / |a_x|)| "
