@@ -36,10 +36,11 @@ class RunFailed(SystemExit):
         self.error = error
 
 
-def sh(cmd, cwd, log):
-    """Run cmd in cwd; on failure raise RunFailed with the tail of its log."""
+def sh(cmd, cwd, log, accept=None):
+    """Run cmd in cwd; on failure raise RunFailed with the tail of its log,
+    unless accept() says the run's exit is one the caller takes."""
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
-    if proc.returncode != 0:
+    if proc.returncode != 0 and not (accept and accept()):
         text = open(os.path.join(cwd, log)).read() if os.path.exists(os.path.join(cwd, log)) else ""
         errors = [line for line in text.splitlines() if line.startswith("ERROR")]
         raise RunFailed("failed (%d): %s\n%s\n%s\n%s" % (proc.returncode, " ".join(cmd),
@@ -87,13 +88,9 @@ def ensure_scene(lmp, work, nx, ny, disperse, engine="stock", nproc=1, tmax=None
     variables = dict(inputs=INPUTS, engine=engine, out=scene + ".tmp", **{"in": pack})
     cmd = lammps(lmp, os.path.join(INPUTS, "in.equilibrate"), pack + ".eq.log",
                  dict(variables, tmax=tmax) if tmax else variables, nproc)
-    if tmax:
-        # in.equilibrate writes its state and stops with 'not settled' at tmax
-        subprocess.run(cmd, cwd=work, capture_output=True, text=True)
-        if not os.path.exists(scene + ".tmp"):
-            sh(cmd, work, pack + ".eq.log")
-    else:
-        sh(cmd, work, pack + ".eq.log")
+    # with tmax, in.equilibrate's exit 'not settled' after writing its state
+    sh(cmd, work, pack + ".eq.log",
+       accept=(lambda: os.path.exists(scene + ".tmp")) if tmax else None)
     os.rename(scene + ".tmp", scene)
     return scene
 
