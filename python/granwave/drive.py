@@ -60,11 +60,27 @@ def window_columns(d, path, snapshot=True):
     return out
 
 
-def lockin_maps(d, nx, path="window", snapshot=True):
+def drive_start(d):
+    """The beads' positions when the drive started, {"id", "x", "y"}, of a
+    window with the snapshot (window_columns): its end positions less
+    compute displace/atom's displacement since the drive's start."""
+    return {"id": d["id"], "x": d["x"] - d["dx"], "y": d["y"] - d["dy"]}
+
+
+def lockin_maps(d, nx, path="window", snapshot=True, start=None):
     """A window's columns (window_columns) on the lattice grid [row, column]
-    of a packing of rows of nx beads; a BadInput naming path if the beads
-    are not such rows."""
+    of a packing of rows of nx beads, the grid's x and y the positions of
+    start (drive_start, of this window if None): the maps are fields on the
+    packing the drive started from, since where the damping is low surface
+    beads hop by a diameter and more, out of their rows. A BadInput naming
+    path if the beads are not such rows or not start's beads."""
     d = window_columns(d, path, snapshot)
+    if start is None:
+        start = drive_start(d)
+    if not np.array_equal(d["id"], start["id"]):
+        raise BadInput("%s: not the beads of the drive's last window (atom IDs differ): "
+                       "the windows are not of one drive" % path)
+    d = dict(d, x=start["x"], y=start["y"])
     try:
         idx = lattice(d["x"], d["y"], nx)
     except ValueError as e:

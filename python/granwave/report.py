@@ -192,11 +192,13 @@ def load_maps(path):
 
 
 def drive_grids(windows, meta, nx, where):
-    """The windows on the lattice grid, each with its end time; where(w):
+    """The windows on the lattice grid of the beads' positions at the
+    drive's start (drive.lockin_maps), each with its end time; where(w):
     the window's file, for errors."""
     grids = {}
+    start = dr.drive_start(dr.window_columns(windows["last"], where("last")))
     for w, _ in WINDOWS:
-        grids[w] = dr.lockin_maps(windows[w], nx, where(w), w in SNAPSHOT_WINDOWS)
+        grids[w] = dr.lockin_maps(windows[w], nx, where(w), w in SNAPSHOT_WINDOWS, start)
         grids[w]["time"] = meta[w + "_time"]
     return grids
 

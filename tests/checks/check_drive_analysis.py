@@ -12,6 +12,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[1])), "python"))
 from granwave import drive  # noqa: E402
+from granwave.io import BadInput, lattice  # noqa: E402
 from granwave.drive import AGREES, DISAGREES, UNDECIDED  # noqa: E402
 
 D = 1e-3
@@ -305,4 +306,59 @@ verdict(drive.rule_chains_cause_fuzziness(drive.rule_fuzzier(bs, bf), whole_rows
         "fuzzy borders and coherent chains")
 verdict(drive.rule_chains_cause_fuzziness(drive.rule_fuzzier(bf, bs), whole_rows), UNDECIDED,
         "coherent chains, borders not fuzzier")
+# --- the windows on the lattice of the drive's start ------------------------
+# in.drive's window dumps (sorted by atom ID, which in.packing numbers by a
+# spatial sort, not row by row): a surface bead of the last window has
+# hopped 1.1 D along its row and one below it 0.6 D up, out of its row, as
+# at 1/100 of the decks' damping; every other bead is within 1e-3 D of its site.
+ids = rng.permutation(NR * NC) + 1
+order = np.argsort(ids)
+x0 = (X + rng.uniform(-1e-3, 1e-3, X.shape) * D).ravel()[order]
+y0 = (Y + rng.uniform(-1e-3, 1e-3, Y.shape) * D).ravel()[order]
+site = (r * NC + c).ravel()[order]          # each dump line's lattice site
+
+
+def window(hop):
+    """A window dump's columns; hop: the displacement since the start of the
+    two hopping beads (sites (NR-1, 40) and (NR-3, 60))."""
+    dx, dy = np.full(NR * NC, 1e-6), np.full(NR * NC, -2e-6)
+    dx[site == (NR - 1) * NC + 40] = 1.1 * D * hop
+    dy[site == (NR - 3) * NC + 60] = 0.6 * D * hop
+    cols = {"id": np.sort(ids).astype(float), "x": x0 + dx, "y": y0 + dy,
+            "vx": np.zeros(NR * NC), "vy": np.zeros(NR * NC), "diameter": np.full(NR * NC, D),
+            "c_disp[1]": dx, "c_disp[2]": dy, "c_disp[4]": np.hypot(dx, dy)}
+    for k in range(12):
+        cols["f_locklast[%d]" % (k + 1)] = site + 1000.0 * k
+    return cols
+
+
+for hop in (0, 1):
+    g = drive.lockin_maps(window(hop), NC)
+    assert (g["ax_amp"] == r * NC + c).all(), "a bead off its start site (hop %d)" % hop
+    close(float(np.abs(g["x"] - X).max() / D), 0, 1e-3, "lattice x of the start - site, hop %d" % hop)
+    close(float(np.abs(g["y"] - Y).max() / D), 0, 1e-3, "lattice y of the start - site, hop %d" % hop)
+    drive.checked_pairs(drive.interior(g["x"]), drive.interior(g["y"]), D)  # BadInput if off
+# the window's end positions put the hopping beads on wrong sites and
+# neighbours 0.6 D and more out of place, which the measures' pair check refuses
+w = window(1)
+end = lattice(w["x"], w["y"], NC)
+assert (site[end] != r * NC + c).sum() >= 2, "the planted hops do not move a bead off its site"
+try:
+    drive.checked_pairs(drive.interior(w["x"][end]), drive.interior(w["y"][end]), D)
+    raise AssertionError("the pair check took the end positions of hopped beads")
+except BadInput as e:
+    print("end positions refused:", e)
+# the earlier windows take the last window's start; windows of other beads are refused
+last = drive.window_columns(window(1), "last")
+early = window(0)
+del early["c_disp[1]"], early["c_disp[2]"], early["c_disp[4]"]
+ge = drive.lockin_maps(early, NC, "early", False, drive.drive_start(last))
+assert (ge["ax_amp"] == r * NC + c).all() and (ge["x"] == g["x"]).all()
+early["id"] = early["id"] + 1
+try:
+    drive.lockin_maps(early, NC, "early", False, drive.drive_start(last))
+    raise AssertionError("a window of other beads was taken")
+except BadInput as e:
+    print("other beads refused:", e)
+
 print("all planted answers found, all null fields rejected")

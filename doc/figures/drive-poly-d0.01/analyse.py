@@ -12,14 +12,15 @@ D = 1e-3
 NX = 256
 out = {}
 grids = {}
-# the lattice geometry of the measures from the drive's start (the window
-# ends' positions minus the displacement): at x 0.01 surface beads hop up to 1 D
+# the maps on the lattice of the drive's start (drive.lockin_maps): at x 0.01
+# surface beads hop up to 1 D
+windows = {}
 for w, suffix in (("early", ".early.dump"), ("prev", ".prev.dump"), ("last", ".dump")):
     path = os.path.join(RUN, "drive_poly_d0.01" + suffix)
-    _, d = io.read_dump(path)
-    d["x"] = d["x"] - d["c_disp[1]"]
-    d["y"] = d["y"] - d["c_disp[2]"]
-    grids[w] = dr.lockin_maps(d, NX, path, w == "last")
+    windows[w] = (path, io.read_dump(path)[1])
+start = dr.drive_start(dr.window_columns(windows["last"][1], windows["last"][0]))
+for w, (path, d) in windows.items():
+    grids[w] = dr.lockin_maps(d, NX, path, True, start)
 last, prev, early = grids["last"], grids["prev"], grids["early"]
 for name, g in (("last", last), ("prev", prev), ("early", early)):
     p = dr.peaks(g["ax_amp"], g["x"], g["y"], D)
