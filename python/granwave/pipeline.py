@@ -69,7 +69,13 @@ SIZES = {
 AMPLITUDES = (0.005, 0.01, 0.02, 0.04)   # Fig. 4, in D
 POLY_P = inputs_params("in.packing")["P"]
 DT = inputs_params("in.params")["dt"]      # of the pulses; in.equilibrate: its own
-DRIVE_DT = inputs_params("in.drive")["dt"]
+DRIVE = inputs_params("in.drive")          # the drive's own defaults (dt, freq, accel, ...)
+DRIVE_DT = DRIVE["dt"]
+# what tools/paper --drive may change for both drives: the drive's own
+# settings and the damping, which acts on velocities only, so that the
+# drives still start from the decks' static equilibria (another Y, D or g
+# would need other packings)
+DRIVE_VARS = ("freq", "accel", "gamma_n", "gamma_s", "duration", "window")
 
 
 def packing_name(disperse, nx, ny, g):
@@ -89,9 +95,12 @@ def gravities(size):
     return (G, SIZES[size]["g2"] * G)
 
 
-def scenes(size):
-    """Names of the runs of each figure for one size."""
+def scenes(size, drive=None):
+    """Names of the runs of each figure for one size; drive: {variable of
+    DRIVE_VARS: value as text} for both drives, else the decks' drive
+    (sc["drive"] holds it, sc["freq"] and sc["accel"] the drive's)."""
     s = SIZES[size]
+    drive = dict(drive or {})
     nx, ny = s["NX"], s["NY"]
     mono, poly = packing_name("mono", nx, ny, G), packing_name("poly", nx, ny, G)
     return dict(
@@ -102,8 +111,11 @@ def scenes(size):
         half=pulse_name(packing_name("mono", nx, ny // 2, G), 0.01),
         drive_mono=drive_name(packing_name("mono", s["DNX"], s["DNY"], G)),
         drive_poly=drive_name(packing_name("poly", s["DNX"], s["DNY"], G)),
-        NX=nx, NY=ny, DNX=s["DNX"], DNY=s["DNY"], duration=s["duration"],
-        window=s["window"])
+        NX=nx, NY=ny, DNX=s["DNX"], DNY=s["DNY"],
+        duration=float(drive.get("duration", s["duration"])),
+        window=int(float(drive.get("window", s["window"]))),
+        freq=float(drive.get("freq", DRIVE["freq"])), accel=float(drive.get("accel", DRIVE["accel"])),
+        drive=drive)
 
 
 class Task:
@@ -117,9 +129,11 @@ class Task:
         self.variables = variables
 
 
-def tasks(size):
-    """Every run of one size, in an order that starts the longest chains first."""
+def tasks(size, drive=None):
+    """Every run of one size, in an order that starts the longest chains
+    first; drive: as scenes'."""
     s = SIZES[size]
+    sc = scenes(size, drive)
     out = {}
 
     def packing(disperse, nx, ny, g):
@@ -137,9 +151,9 @@ def tasks(size):
         pack = packing(disperse, s["DNX"], s["DNY"], G)
         name = drive_name(pack)
         out[name] = Task(name, "in.drive", name + ".dump", [pack], s["DNX"] * s["DNY"],
-                         round(s["duration"] / DRIVE_DT), resume=name + ".restart",
-                         duration=s["duration"], window=s["window"], out=name,
-                         **{"in": pack + ".eq"})
+                         round(sc["duration"] / DRIVE_DT), resume=name + ".restart",
+                         **dict(dict(duration=s["duration"], window=s["window"]),
+                                **sc["drive"], out=name, **{"in": pack + ".eq"}))
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]
     runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"] // 2, G, 0.01),
              ("mono", s["NY"], gravities(size)[1], 0.01)]

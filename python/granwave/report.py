@@ -14,11 +14,9 @@ from . import drive as dr
 from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                          read_maps, read_speed, read_timestep, write_maps)
-from .pipeline import G, POLY_P, scenes
+from .pipeline import DRIVE_VARS, G, POLY_P, scenes
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
-ACCEL = inputs_params("in.drive")["accel"]    # drive acceleration amplitude (m/s^2)
-FREQ = inputs_params("in.drive")["freq"]      # drive frequency (Hz)
 
 
 def _by_id(d, key):
@@ -164,6 +162,16 @@ def drive_data(out, sc, key):
     meta["network"] = bool(same)
     made = json.load(open(os.path.join(out, "made.json"))).get(name, {})
     meta["run"] = dict(wall=made.get("wall", float("nan")), np=made.get("np", 0))
+    if "made_from" in made:
+        # the report's drive settings are those the drive ran with
+        ran = made["made_from"]["variables"]
+        for k in DRIVE_VARS:
+            want = sc[k] if k in ("duration", "window") else sc["drive"].get(k)
+            got = ran.get(k)
+            if (want is None) != (got is None) or (got is not None and float(got) != float(want)):
+                raise BadInput("%s ran with %s %s, not the %s %s asked for (tools/paper "
+                               "--drive %s=VALUE as the run was made)" % (
+                                   name, k, got or "of in.drive", k, want or "of in.drive", k))
     return windows, course, bonds, meta
 
 
@@ -203,9 +211,10 @@ def drive_grids(windows, meta, nx, where):
     return grids
 
 
-def drive_numbers(w, course, bonds, D, freq):
+def drive_numbers(w, course, bonds, D, freq, accel):
     """Every Sec. IV measure (python/granwave/drive.py) of one drive's windows w, its
-    expansion's time course and its packing's loaded horizontal bonds."""
+    expansion's time course and its packing's loaded horizontal bonds; the
+    drive at freq (Hz) and accel (m/s^2)."""
     last, prev, early = w["last"], w["prev"], w["early"]
     x, y = last["x"], last["y"]
     px, py = dr.peaks(last["ax_amp"], x, y, D), dr.peaks(last["ay_amp"], x, y, D)
@@ -215,7 +224,7 @@ def drive_numbers(w, course, bonds, D, freq):
     decl_x, decl_y = dr.decline(last["ax_amp"]), dr.decline(last["ay_amp"])
     return dict(
         time=last["time"], time_prev=prev["time"], time_early=early["time"],
-        wall_amplitude_error=float(np.max(np.abs(wall / ACCEL - 1))),
+        wall_amplitude_error=float(np.max(np.abs(wall / accel - 1))),
         wall_phase_error=float(np.max(np.abs(np.abs(last["ax_phase"][1:, 0]) - np.pi))),
         decline_x=decl_x, decline_y=decl_y, peaks_x=px, peaks_y=py, peaks_x_early=pe,
         peak_persistence=dr.peak_persistence(px["peaks"], pe["peaks"]),
@@ -250,7 +259,7 @@ def drives(out, size, sc, res, maps=False):
                 return os.path.join(out, name + suffix[w])
         else:
             path = maps_file(size, key)
-            if not os.path.exists(path):
+            if sc["drive"] or not os.path.exists(path):   # the maps are of the decks' drive
                 raise FileNotFoundError(2, "no drive output", os.path.join(out, name + ".dump"))
             data = load_maps(path)
 
@@ -260,12 +269,12 @@ def drives(out, size, sc, res, maps=False):
         w = drive_grids(windows, meta, sc["DNX"], where)
         grids[key], courses[title] = w["last"], course
         cycles = meta["window_cycles"]
-        res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, FREQ),
+        res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, sc["freq"], sc["accel"]),
                                    window_cycles=cycles, network=meta["network"],
                                    run=dict(meta["run"], name=name), dt=float(meta["dt"]))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
-            title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * FREQ) - cycles,
-            round(w["last"]["time"] * FREQ), round(sc["duration"] * FREQ), FREQ)
+            title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
+            round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])
         figs.append(fg.amplitude_maps(out, fig_a, label, w["last"]))
         figs.append(fg.phase_maps(out, fig_p, label, w["last"]))
         if key == "mono":
@@ -316,13 +325,16 @@ def drive_rows(res, sc):
     (python/granwave/drive.py; doc/paper.md)."""
     dm, dp, mp = res["drive_mono"], res["drive_poly"], res["drive_mono_vs_poly"]
     width, height = (sc["DNX"] - 1) * D, (sc["DNY"] - 1) * dr.ROW * D
-    rows = ["## Sec. IV: continuous drive (%g Hz, %g g)" % (FREQ, ACCEL / G), "",
+    rows = ["## Sec. IV: continuous drive (%g Hz, %g g)" % (sc["freq"], sc["accel"] / G), "",
             "Maps of the lock-in window of the last %d cycles (t = %s - %s s); \"prev\" "
             "is the window before it, \"early\" the one ending at t = %s s; displacements "
             "are window means (in.drive's displacement lock-in) unless called a snapshot. "
-            "Measures and verdict rules: doc/paper.md." % (
+            "Measures and verdict rules: doc/paper.md.%s" % (
                 dm["window_cycles"], _f(dm["time_prev"], 4), _f(dm["time"], 4),
-                _f(dm["time_early"], 4)),
+                _f(dm["time_early"], 4), " Both drives ran with in.drive %s (tools/paper "
+                "--drive), not the decks' values." % " ".join(
+                    "-var %s %s" % kv for kv in sorted(sc["drive"].items()))
+                if sc["drive"] else ""),
             "", "| paper's claim | measured | verdict |", "|---|---|---|"]
 
     def row(claim, measured, rule):
@@ -479,9 +491,9 @@ def drive_rows(res, sc):
             _line_text(fp["line"], D)),
         dr.rule_poly_expands(exp_, fp, height))
     err = max(dm["wall_amplitude_error"], dp["wall_amplitude_error"])
-    row("driven wall: 0.5 g at 100 Hz",
+    row("driven wall: %g g at %g Hz" % (sc["accel"] / G, sc["freq"]),
         "lock-in at the wall: max of abs(A/(%g m/s^2) - 1) = %s (mono), %s (poly); phase within "
-        "%s rad of pi" % (ACCEL, _f(dm["wall_amplitude_error"], 2),
+        "%s rad of pi" % (sc["accel"], _f(dm["wall_amplitude_error"], 2),
                           _f(dp["wall_amplitude_error"], 2),
                           _f(max(dm["wall_phase_error"], dp["wall_phase_error"]), 2)),
         (dr.AGREES, "the imposed drive, to round-off") if err < 1e-6 else
@@ -616,10 +628,11 @@ def write_json(path, res):
         json.dump(_plain(res), f, indent=1, allow_nan=False)
 
 
-def write(out, size, maps=False):
+def write(out, size, maps=False, drive=None):
     """DIR/report.md, its figures and results.json; Sec. IV from the
-    committed window maps if maps or if out has no drive outputs."""
-    sc = scenes(size)
+    committed window maps if maps or if out has no drive outputs (of the
+    decks' drive only; drive: as pipeline.scenes')."""
+    sc = scenes(size, drive)
     res = {}
     figs = pulses(out, sc, res) + drives(out, size, sc, res, maps)
     timings = json.load(open(os.path.join(out, "made.json")))

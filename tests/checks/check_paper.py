@@ -220,6 +220,40 @@ def check_maps(out, scratch):
             print("bad map file:", str(e)[:110])
 
 
+def check_drive_settings(out, scratch):
+    """tools/paper test --drive accel=9.81 --drive gamma_n=100 in a copy of a
+    run: only the two drives run again, in.drive gets the settings (the pair's
+    damping in the log), the report measures the wall against 1 g and says
+    so; the report of a run made with other settings is refused."""
+    other = os.path.join(scratch, "drive_settings")
+    shutil.copytree(out, other)
+    cmd = ["/usr/bin/python3", os.path.join(tools, "paper"), "test", "--out", other, "--lmp",
+           os.environ["GRANWAVE_LMP"], "--drive", "accel=9.81", "--drive", "gamma_n=100"]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert proc.stdout.startswith("2 runs to do (0 resumed)"), proc.stdout
+    for key in ("mono", "poly"):
+        log = open(os.path.join(other, "logs", "drive_%s_16x8_g9.81.log" % key)).read()
+        assert re.search(r"^pair_coeff \* \* (hertz )?\S+ 100 ", log, re.M), "damping not passed"
+    got = json.load(open(os.path.join(other, "results.json")))
+    for key in ("drive_mono", "drive_poly"):
+        # against the decks' 0.5 g the wall would be 1.0 off
+        assert got[key]["wall_amplitude_error"] < 1e-6, (key, got[key]["wall_amplitude_error"])
+        assert got[key]["peaks_x"]["ipr"] != res[key]["peaks_x"]["ipr"]
+    report = open(os.path.join(other, "report.md")).read()
+    assert "continuous drive (100 Hz, 1 g)" in report and \
+        "Both drives ran with in.drive -var accel 9.81 -var gamma_n 100" in report, report
+    for argv, pattern in (([], r"ran with accel 9.81, not the accel of in.drive"),
+                          (["--drive", "accel=9.81"], r"ran with gamma_n 100, not the gamma_n "
+                           "of in.drive")):
+        proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + argv,
+                              capture_output=True, text=True)
+        assert proc.returncode == 1 and re.search("ERROR: .*" + pattern, proc.stderr), \
+            proc.stdout + proc.stderr
+    print("--drive: 2 drives rerun with the damping and 1 g, the wall measured against 1 g; "
+          "a report asked of other settings refused")
+
+
 def _nan_in(lines, column):
     """The first atom line of a dump with nan in the given column."""
     head = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
@@ -255,6 +289,7 @@ with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as out2
     check_records(out)
     check_resume(out)
     check_maps(out, out2)
+    check_drive_settings(out, out2)
 
 assert serial.keys() == parallel.keys()
 # means of overlaps that are ~0 on average are the most sensitive: 6e-12 measured

@@ -32,7 +32,7 @@ with tempfile.TemporaryDirectory() as tmp:
         open(path, "w").write(text)
     probe = ("import sys, runpy; sys.path.insert(0, %r); from granwave import report, pipeline; "
              "pk = runpy.run_path(%r, run_name='packings'); "
-             "print(report.D, pipeline.G, pipeline.DT, pipeline.POLY_P, report.FREQ, report.ACCEL, "
+             "print(report.D, pipeline.G, pipeline.DT, pipeline.POLY_P, pipeline.scenes('test')['freq'], pipeline.scenes('test')['accel'], "
              "pk['D'], pk['G'])" % (os.path.join(tmp, "python"), os.path.join(tmp, "tools", "packings")))
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     got = [float(v) for v in out.stdout.split()]
