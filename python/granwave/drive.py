@@ -129,11 +129,12 @@ def neighbour_pairs(nrows, ncols, first_row=FIRST_ROW):
     return lattice_steps(nrows, ncols, 1, first_row)
 
 
-def checked_pairs(x, y, D, steps=1):
-    """lattice_steps of the interior grid with positions x, y (interior
-    grids, m), after checking that every pair is `steps` diameters apart to
-    within 10 %: a BadInput otherwise (a grid of another layout)."""
-    i, j = lattice_steps(*x.shape, steps)
+def checked_pairs(x, y, D, steps=1, first_row=FIRST_ROW):
+    """lattice_steps of the grid with positions x, y (m; an interior grid, or
+    a full one with first_row 0), after checking that every pair is `steps`
+    diameters apart to within 10 %: a BadInput otherwise (a grid of another
+    layout)."""
+    i, j = lattice_steps(*x.shape, steps, first_row)
     dist = np.hypot(x.ravel()[i] - x.ravel()[j], y.ravel()[i] - y.ravel()[j]) / (steps * D)
     if len(dist) and (dist.min() < 0.9 or dist.max() > 1.1):
         raise BadInput("lattice pairs %d steps apart are %.3g - %.3g x %d D apart: the grid "

@@ -9,7 +9,7 @@ response at three fixed detector beads, as Liu and Nagel measured it.
 
   tools/scan STATIC [--fmin 10] [--fmax 1000] [--n 40] [--freqs LIST]
              [--damping LIST] [--modes N] [--against DIR ...] [--out DIR]
-             [--jobs J] [--lmp PATH]
+             [--title TEXT] [--jobs J] [--lmp PATH]
 
 STATIC is a static equilibrium (inputs/in.static). Writes DIR/scan.md (a
 table per damping), DIR/scan.json and DIR/scan_detectors.png,
@@ -17,6 +17,11 @@ DIR/scan_localisation.png; the maps are DIR/maps/*.dump. A scan that was
 stopped continues: a map already in DIR made from the same restart, decks
 and binary (DIR/made.json) is not made again. Progress: one line per map
 with the time left.
+
+Per map also where the linear response stops being the drive's
+(bond_swings): the fraction of the touching bonds that the response's
+oscillation of their overlap opens once a cycle at the decks' 0.5 g, and
+the drive (in g) at which 1 % and 10 % of them open.
 
 --modes N adds the modal density: with the first damping's maps, the N
 normal modes nearest each frequency (compute linear/modes, the same frozen
@@ -41,6 +46,7 @@ import numpy as np
 from . import ROOT, cli, drive, io, pipeline
 from .front import row_length
 from .modes import read_table
+from .report import write_json
 
 INPUTS = os.path.join(ROOT, "inputs")
 COLUMNS = {"c_lin[1]": "ax_amp", "c_lin[2]": "ax_phase", "c_lin[3]": "ay_amp",
@@ -68,10 +74,10 @@ def map_dump(outdir, dscale, freq):
 
 def response_grid(path, D):
     """A response dump of in.response on the lattice grid [row, column]:
-    x, y and the x, y acceleration amplitude and phase; a BadInput naming
+    id, x, y, diameter and the x, y acceleration amplitude and phase; a BadInput naming
     the file if a column is missing or the beads are not rows."""
     _, d = io.read_dump(path)
-    missing = [c for c in ("x", "y") + tuple(COLUMNS) if c not in d]
+    missing = [c for c in ("id", "x", "y", "diameter") + tuple(COLUMNS) if c not in d]
     if missing:
         raise io.BadInput("%s: no column %s (in.response's dumps have id x y diameter "
                           "c_lin[1..4])" % (path, " ".join(missing)))
@@ -80,7 +86,7 @@ def response_grid(path, D):
         idx = io.lattice(d["x"], d["y"], nx)
     except ValueError as e:
         raise io.BadInput("%s: %s" % (path, e))
-    g = {"x": d["x"][idx], "y": d["y"][idx]}
+    g = {k: d[k][idx] for k in ("id", "x", "y", "diameter")}
     for column, name in COLUMNS.items():
         g[name] = d[column][idx]
     return g
@@ -96,6 +102,52 @@ def detectors(g):
         out[name] = dict(row=r, column=c, amplitude=float(g["ax_amp"][r, c]),
                          phase=float(g["ax_phase"][r, c]))
     return out
+
+
+def bond_swings(g, freq, D):
+    """Per lattice bond of a response grid's whole grid (walls and bottom row
+    included): the atom IDs (id1, id2), the static overlap (d_i + d_j)/2 -
+    |r_j - r_i| of the map's positions (m; negative: a gap), the response's
+    amplitude of its oscillation (m) and the wall acceleration (m/s^2) at
+    which that amplitude reaches the overlap or the gap ("at": the bond
+    opens or closes once a cycle from there on; inf if it does not move).
+    The displacement u = -a / omega^2 is linear in the drive, whose
+    amplitude is the driven wall's |a_x|."""
+    i, j = drive.checked_pairs(g["x"], g["y"], D, 1, first_row=0)
+    x, y, dia = g["x"].ravel(), g["y"].ravel(), g["diameter"].ravel()
+    dx, dy = x[j] - x[i], y[j] - y[i]
+    dist = np.hypot(dx, dy)
+    w2 = (2 * np.pi * freq) ** 2
+    ux = -(g["ax_amp"] * np.exp(1j * g["ax_phase"])).ravel() / w2
+    uy = -(g["ay_amp"] * np.exp(1j * g["ay_phase"])).ravel() / w2
+    out = dict(id1=g["id"].ravel()[i], id2=g["id"].ravel()[j],
+               overlap=0.5 * (dia[i] + dia[j]) - dist,
+               swing=np.abs((dx * (ux[j] - ux[i]) + dy * (uy[j] - uy[i])) / dist))
+    wall = float(np.median(g["ax_amp"][:, 0]))
+    with np.errstate(divide="ignore"):
+        out["at"] = np.where(out["swing"] > 0, wall * np.abs(out["overlap"]) / out["swing"],
+                             np.inf)
+    return out
+
+
+def bond_changes(g, freq, D):
+    """Where the linear response stops being the drive's (bond_swings): the
+    wall accelerations (m/s^2) of the first change of any bond and at which
+    the first, 1 % and 10 % of the touching bonds open, their number and
+    the fraction of them that open at the decks' drive (in.drive's accel),
+    the number of gaps."""
+    b = bond_swings(g, freq, D)
+    touching = b["at"][b["overlap"] > 0]
+    opens = np.sort(touching)
+
+    def quantile(q):
+        return float(opens[max(int(np.ceil(q * len(opens))), 1) - 1]) if len(opens) else \
+            float("inf")
+    return dict(first_change=float(b["at"].min()) if len(b["at"]) else float("inf"),
+                first_open=quantile(0), open_1pct=quantile(0.01), open_10pct=quantile(0.1),
+                open_at_drive=float(np.mean(touching < pipeline.DRIVE["accel"]))
+                if len(touching) else 0.0, touching=len(touching),
+                gaps=int((b["overlap"] <= 0).sum()))
 
 
 def measures(g, D):
@@ -229,15 +281,17 @@ def table(results, dscale):
     names = list(DETECTORS)
     out = ["### Damping x %g" % dscale, "",
            "| f (Hz) | peaks | peak share | irregularity | IPR | residual IPR | far/near | "
-           + " | ".join("|a_x| %s" % n for n in names) + " | localised |",
-           "|---" * (8 + len(names)) + "|"]
+           + " | ".join("|a_x| %s" % n for n in names) + " | localised | touching bonds "
+           "open at %g g | 1 %% open at (g) | 10 %% open at (g) |" % (pipeline.DRIVE["accel"] / pipeline.G),
+           "|---" * (11 + len(names)) + "|"]
     for r in sorted((r for r in results if r["dscale"] == dscale), key=lambda r: r["freq"]):
-        m = r["measures"]
-        out.append("| %g | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s |" % (
+        m, b = r["measures"], r["bonds"]
+        out.append("| %g | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s | %.3g | %.3g | %.3g |" % (
             r["freq"], m["n_peaks"], m["peak_share"], m["irregularity"], m["ipr"],
             m["residual_ipr"], m["far_near"],
             " | ".join("%.3g" % m["detectors"][n]["amplitude"] for n in names),
-            "yes" if m["localised"] else "no"))
+            "yes" if m["localised"] else "no", b["open_at_drive"], b["open_1pct"] / pipeline.G,
+            b["open_10pct"] / pipeline.G))
     return out
 
 
@@ -293,14 +347,15 @@ def figures(results, outdir):
     plt.close(fig)
 
 
-def report(scan, points, D):
+def report(scan, points, D, title=None):
     results = []
     for d, f in points:
         g = response_grid(scan.dump(d, f), D)
-        results.append(dict(dscale=d, freq=f, measures=measures(g, D)))
+        results.append(dict(dscale=d, freq=f, measures=measures(g, D),
+                            bonds=bond_changes(g, f, D)))
         if scan.nmodes_of(d):
             results[-1]["modes"] = modal_density(scan.modes(map_name(d, f)), f)
-    lines = ["# Linear frequency response of %s" % scan.restart, "",
+    lines = ["# Linear frequency response of %s" % (title or scan.restart), "",
              "compute linear/response (inputs/in.response) of the static state, the left wall "
              "driven in x at 0.5 g; localisation of |a_x| as Sec. IV measures it "
              "(granwave.drive: peaks of >= 2 beads above %g x the local trend; localised: >= 3 "
@@ -313,13 +368,12 @@ def report(scan, points, D):
         lines += modes_table(results) + [""]
     with open(os.path.join(scan.outdir, "scan.md"), "w") as out:
         out.write("\n".join(lines))
-    with open(os.path.join(scan.outdir, "scan.json"), "w") as out:
-        json.dump(results, out, indent=1)
+    write_json(os.path.join(scan.outdir, "scan.json"), results)
     figures(results, scan.outdir)
     return results
 
 
-def against(scan, results, others, D):
+def against(scan, results, others, D, title=None):
     """This scan against the scans of rearranged packings in OTHERS (their
     maps of the same points): DIR/against.md, .json, .png."""
     rows, ours = [], {}
@@ -336,7 +390,7 @@ def against(scan, results, others, D):
             rows.append(dict(other=other, dscale=d, freq=f,
                              detectors={n: v["amplitude"] for n, v in detectors(h).items()},
                              **rearranged(ours[(d, f)], h)))
-    lines = ["# %s against rearranged packings" % scan.restart, "",
+    lines = ["# %s against rearranged packings" % (title or scan.restart), "",
              "Per frequency: the complex correlation of the x response maps over the interior "
              "beads (1: the same map) and the median over the beads of |ln(|a_x'| / |a_x|)| "
              "(a bead's typical change, as a factor e^m); per detector and damping the "
@@ -413,6 +467,8 @@ def main():
     ap.add_argument("--against", nargs="+", default=[], metavar="DIR",
                     help="scans of rearranged packings to compare with (same points)")
     ap.add_argument("--out", default="scan", metavar="DIR", help="output directory (default scan)")
+    ap.add_argument("--title", metavar="TEXT",
+                    help="what the tables' headings call the packing (default: STATIC's path)")
     ap.add_argument("--jobs", type=cli.count, default=2, help="LAMMPS runs at a time (default 2)")
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp_granwave"),
                     help="launcher (default build/lmp_granwave)")
@@ -438,9 +494,9 @@ def main():
         scan.run(points)
     except RuntimeError as e:
         raise io.BadInput(str(e))
-    results = report(scan, points, D)
+    results = report(scan, points, D, a.title)
     print("scan: %s" % os.path.join(a.out, "scan.md"))
     if a.against:
-        against(scan, results, a.against, D)
+        against(scan, results, a.against, D, a.title)
         print("scan: %s" % os.path.join(a.out, "against.md"))
     return 0

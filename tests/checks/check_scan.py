@@ -6,7 +6,10 @@ at 0.5 g, the far wall held in x): a smooth standing-wave response is not
 localised (0 peaks), the same with four planted spots of two beads at 5 x
 is (4 peaks), and the detectors read back the planted values; the
 frequency grid at its edges; the rearrangement measures (a map against
-itself, against itself scaled by 2, against the same with its spots moved).
+itself, against itself scaled by 2, against the same with its spots moved);
+where the response opens bonds (bond_swings, bond_changes: a rigid
+translation opens none, a uniform strain the horizontal bonds at the
+planted acceleration and the inclined ones at 4 x, gaps close there).
 Then on a static 16 x 8 packing: inputs/in.response equals compute
 linear/response of the same state by another deck
 (tests/decks/linear_state.lmp) to the dump's digits, serial and np 2;
@@ -17,7 +20,9 @@ finds an equilibrium again, and --against compares a scan with the
 jittered packing's and with itself (correlation 1); Y x 8 is the same
 response at twice the frequency with twice the damping (Hertz contacts
 under a fixed weight: stiffness ~ Y^(2/3), so omega ~ Y^(1/3)), to the
-static overlaps' change of the geometry.
+static overlaps' change of the geometry; the bonds' overlaps in the time
+domain swing as bond_swings predicts, to 5 % at half the first change, and
+at 3 x the acceleration where 10 % open, only bonds predicted to open do.
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -36,8 +41,9 @@ D = 1e-3
 NR, NC = 24, 40
 
 
-def planted_dump(path, amp):
-    """a response dump of in.response's columns for the amplitude grid AMP"""
+def planted_dump(path, amp, diameter=D):
+    """a response dump of in.response's columns for the amplitude grid AMP
+    (phase pi: in phase with the wall's displacement), beads of DIAMETER"""
     r, c = np.mgrid[0:NR, 0:NC]
     x = (c + 0.5 * (r % 2)) * D
     y = r * io.ROW * D
@@ -46,7 +52,8 @@ def planted_dump(path, amp):
                 "-1 1\n-1 1\n-1 1\nITEM: ATOMS id x y diameter c_lin[1] c_lin[2] c_lin[3] "
                 "c_lin[4]\n" % (NR * NC))
         for k, (xi, yi, a) in enumerate(zip(x.ravel(), y.ravel(), amp.ravel())):
-            f.write("%d %.12g %.12g %g %.12g 3.14159265359 0 0\n" % (k + 1, xi, yi, D, a))
+            f.write("%d %.12g %.12g %.12g %.12g 3.14159265359 0 0\n" % (k + 1, xi, yi, diameter,
+                                                                         a))
 
 
 def check_planted(tmp):
@@ -89,6 +96,8 @@ def check_planted(tmp):
     flipped = [{n: 1 / r[n] for n in r} for r in amps]
     assert all(abs(c + 1) < 1e-12 for c in scan.detector_correlation(amps, flipped).values())
 
+    check_planted_bonds(tmp)
+
     assert scan.frequencies(10, 1000, 5) == [10.0, 31.62, 100.0, 316.2, 1000.0]
     for bad in ((100, 10, 5), (10, 1000, 1), (0, 10, 5)):
         try:
@@ -96,6 +105,101 @@ def check_planted(tmp):
         except ValueError:
             continue
         raise AssertionError("frequencies%r accepted" % (bad,))
+
+
+def check_planted_bonds(tmp):
+    """bond_changes on planted responses: beads overlapping by 1e-4 D; a
+    rigid translation moves no bond; a uniform x strain (a_x linear in x,
+    0 at the far wall) swings each horizontal bond 4 times as much as an
+    inclined one (n_x = 1/2 over half the x distance), so that at 150 Hz the
+    horizontal ones open at the planted acceleration and the inclined ones
+    at 4 times it, beyond the decks' 0.5 g; with a gap of 1e-4 D instead
+    no bond touches and the gaps close at the same accelerations."""
+    r, c = np.mgrid[0:NR, 0:NC]
+    x = (c + 0.5 * (r % 2)) * D
+    L, F = (NC - 1) * D, 150.0
+    strain = 4.905 * (1 - x / L)
+    horizontal, inclined = NR * (NC - 1), 2 * (NR - 1) * NC - (NR - 1)
+    for name, amp, dia in (("translation", np.full((NR, NC), 4.905), D * (1 + 1e-4)),
+                           ("strain", strain, D * (1 + 1e-4)), ("gaps", strain, D * (1 - 1e-4))):
+        path = os.path.join(tmp, "bonds_%s.dump" % name)
+        planted_dump(path, amp, dia)
+        g = scan.response_grid(path, D)
+        b, changes = scan.bond_swings(g, F, D), scan.bond_changes(g, F, D)
+        print("planted %s: %s" % (name, ", ".join("%s %.6g" % kv for kv in changes.items())))
+        assert len(b["at"]) == horizontal + inclined
+        if name == "translation":
+            assert changes["first_change"] == np.inf and changes["open_at_drive"] == 0
+            assert changes["touching"] == horizontal + inclined and changes["gaps"] == 0
+            continue
+        # the planted threshold: the wall's |a_x| (the median of column 0) x overlap / swing
+        w2 = (2 * np.pi * F) ** 2
+        at_h = np.median(strain[:, 0]) * 1e-4 * D / (4.905 * D / L / w2)
+        flat = b["id2"] - b["id1"] == 1          # same row, next column
+        assert flat.sum() == horizontal
+        assert np.allclose(b["at"][flat], at_h, rtol=1e-6), (b["at"][flat].min(), at_h)
+        assert np.allclose(b["at"][~flat], 4 * at_h, rtol=1e-6)
+        assert at_h < 4.905 < 4 * at_h
+        if name == "strain":
+            for k in ("first_change", "first_open", "open_1pct", "open_10pct"):
+                assert abs(changes[k] / at_h - 1) < 1e-6, (k, changes[k], at_h)
+            assert changes["open_at_drive"] == horizontal / (horizontal + inclined)
+        else:
+            assert changes["touching"] == 0 and changes["gaps"] == horizontal + inclined
+            assert abs(changes["first_change"] / at_h - 1) < 1e-6
+            assert changes["open_1pct"] == np.inf and changes["open_at_drive"] == 0
+
+
+def check_bonds_in_time(tmp):
+    """bond_swings against the time domain (tests/decks/bond_swing.lmp: the
+    left wall driven from the static state for 10 cycles at 150 Hz,
+    contact/local every 50 steps of the last cycle): at half the
+    acceleration where the first bond changes, every bond's overlap swings
+    by the predicted amplitude to 5 % and none opens or closes; at 3 x the
+    acceleration where 10 % of the touching bonds open, no bond predicted to
+    hold to 3 x that opens, and at least 80 % of those predicted to open
+    below a third of it do (the drive is not linear there: the prediction
+    says where the linear response stops, not the nonlinear count)."""
+    F = 150
+    dc.run(os.path.join(inputs, "in.response"), tmp, 1, inputs=inputs, freq=F, out="bresp.dump",
+           **{"in": "static.restart"})
+    g = scan.response_grid(os.path.join(tmp, "bresp.dump"), D)
+    b, changes = scan.bond_swings(g, F, D), scan.bond_changes(g, F, D)
+    key = {(min(i, j), max(i, j)): k for k, (i, j) in
+           enumerate(zip(b["id1"].astype(int), b["id2"].astype(int)))}
+    wall = float(np.median(g["ax_amp"][:, 0]))
+    touching = b["overlap"] > 0
+    for A in (0.5 * changes["first_change"], 3 * changes["open_10pct"]):
+        out = os.path.join(tmp, "swing%g" % A)
+        os.makedirs(out)
+        dc.run("bond_swing.lmp", out, 1, inputs=inputs, accel=A, freq=F, cycles=10, every=50,
+               out="sw", **{"in": os.path.join(tmp, "static.restart")})
+        files = sorted(os.listdir(out))
+        snaps = [io.read_local(os.path.join(out, f)) for f in files if f.endswith(".local")]
+        overlap = np.full((len(snaps), len(b["at"])), np.nan)
+        for k, entries in enumerate(snaps):
+            for i, j, d in entries:
+                overlap[k, key[(min(int(i), int(j)), max(int(i), int(j)))]] = d
+        assert len(snaps) > 100 and not np.isnan(overlap).any()
+        opened = touching & (overlap.min(0) <= 0)
+        closed = ~touching & (overlap.max(0) > 0)
+        if A < changes["first_change"]:
+            swing = 0.5 * (overlap.max(0) - overlap.min(0))
+            pred = b["swing"] * A / wall
+            moving = pred > 1e-3 * pred.max()
+            ratio = swing[moving] / pred[moving]
+            print("%.3g g (half the first change): overlap swing / predicted %.4f - %.4f over "
+                  "%d bonds; %d opened, %d closed" % (A / 9.81, ratio.min(), ratio.max(),
+                                                     moving.sum(), opened.sum(), closed.sum()))
+            assert abs(ratio - 1).max() < 0.05 and opened.sum() == closed.sum() == 0
+        else:
+            strong, weak = touching & (b["at"] < A / 3), touching & (b["at"] > 3 * A)
+            print("%.3g g (3 x 10 %% open): %d of %d touching bonds opened; of those predicted "
+                  "below A/3 %d of %d, above 3 A %d of %d" % (
+                      A / 9.81, opened.sum(), touching.sum(), (opened & strong).sum(),
+                      strong.sum(), (opened & weak).sum(), weak.sum()))
+            assert (opened & weak).sum() == 0 and strong.sum() > 10
+            assert (opened & strong).sum() >= 0.8 * strong.sum()
 
 
 def complex_maps(d, prefix):
@@ -130,8 +234,10 @@ def check_deck(tmp):
                                os.path.join(tmp, out), "--lmp", dc.LMP] + list(extra),
                               capture_output=True, text=True, check=True).stdout
     first = tool("static.restart", "sc", "--modes", "4")
-    again = tool("static.restart", "sc", "--modes", "4")
+    again = tool("static.restart", "sc", "--modes", "4", "--title", "a 16 x 8 packing")
     assert "2 to make" in first and "0 to make, 2 reused" in again, (first, again)
+    head = open(os.path.join(tmp, "sc", "scan.md")).readline()
+    assert head == "# Linear frequency response of a 16 x 8 packing\n", head
     rows = json.load(open(os.path.join(tmp, "sc", "scan.json")))
     assert [r["freq"] for r in rows] == [80.0, 300.0]
     assert "| 300 |" in open(os.path.join(tmp, "sc", "scan.md")).read()
@@ -176,6 +282,7 @@ def check_deck(tmp):
     diff = np.abs(a - b).max() / np.abs(a).max()
     print("Y x 8 at 2 f, damping x 2, against Y at f: %.3g of the largest amplitude" % diff)
     assert diff < 1e-2, diff
+    check_bonds_in_time(tmp)
 
 
 with tempfile.TemporaryDirectory() as tmp:

@@ -47,3 +47,14 @@ w, course, bonds, meta = report.load_maps(os.path.join(ROOT, "doc", "figures", "
 g = report.drive_grids(w, meta, NX, lambda k: k)
 pf = dr.peaks(g["last"]["ax_amp"], g["last"]["x"], g["last"]["y"], D)
 print("full run's poly drive (decks' damping): %d peaks, irregularity %.3g" % (pf["n_peaks"], pf["irregularity"]))
+# the bonds the drive opens: the first harmonic of its last window against
+# the linear response of its starting state (scan.bond_swings)
+bd = scan.bond_swings(last, 100.0, D)
+bl = scan.bond_swings(lin, 100.0, D)
+t = bd["overlap"] > 0
+print("touching bonds: drive start %d, linear %d (static overlaps %.2g m apart at most)" % (
+    t.sum(), (bl["overlap"] > 0).sum(), np.abs(bd["overlap"] - bl["overlap"]).max()))
+print("swing beyond the static overlap (opens every cycle): drive %.3f, linear %.3f of the "
+      "touching bonds; swing drive / linear median %.3f" % (
+          np.mean(bd["swing"][t] >= bd["overlap"][t]), np.mean(bl["swing"][t] >= bl["overlap"][t]),
+          np.median(bd["swing"][t] / bl["swing"][t])))
