@@ -337,8 +337,11 @@ def drive_rows(res, sc):
                 if sc["drive"] else ""),
             "", "| paper's claim | measured | verdict |", "|---|---|---|"]
 
+    res["sec4"] = []
+
     def row(claim, measured, rule):
         rows.append("| %s | %s | %s |" % (claim, measured, _verdict(rule)))
+        res["sec4"].append(dict(claim=claim, verdict=rule[0]))
 
     def dec(d):
         length = d["decay_length"]
@@ -491,7 +494,7 @@ def drive_rows(res, sc):
             _line_text(fp["line"], D)),
         dr.rule_poly_expands(exp_, fp, height))
     err = max(dm["wall_amplitude_error"], dp["wall_amplitude_error"])
-    row("driven wall: %g g at %g Hz" % (sc["accel"] / G, sc["freq"]),
+    row("driven wall: 0.5 g at 100 Hz (here: the drive imposed)",
         "lock-in at the wall: max of abs(A/(%g m/s^2) - 1) = %s (mono), %s (poly); phase within "
         "%s rad of pi" % (sc["accel"], _f(dm["wall_amplitude_error"], 2),
                           _f(dp["wall_amplitude_error"], 2),
@@ -639,7 +642,46 @@ def write(out, size, maps=False, drive=None):
     for key in ("drive_mono", "drive_poly"):      # drives read from their map files
         run = res[key]["run"]
         timings.setdefault(run["name"], dict(wall=run["wall"], np=run["np"]))
+    res["size"] = size
+    res["drive_settings"] = dict(sc["drive"], freq=sc["freq"], accel=sc["accel"],
+                                 duration=sc["duration"], window=sc["window"])
+    text = markdown(size, sc, res, figs, timings)     # and res["sec4"], its verdicts
     write_json(os.path.join(out, "results.json"), res)
     with open(os.path.join(out, "report.md"), "w") as f:
-        f.write(markdown(size, sc, res, figs, timings))
+        f.write(text)
     return res
+
+
+def verdict_matrix(size, dirs):
+    """The Sec. IV verdicts of the SIZE runs in DIRS (their results.json)
+    side by side, a markdown table with a column per run, headed by its
+    drive settings; a BadInput if one has no results.json, is of another
+    size or its claims differ."""
+    runs = []
+    for d in dirs:
+        path = os.path.join(d, "results.json")
+        if not os.path.exists(path):
+            raise BadInput("%s: no results.json (tools/paper SIZE --out %s makes it)" % (d, d))
+        res = json.load(open(path))
+        if "sec4" not in res:
+            raise BadInput("%s: no Sec. IV verdicts (a report before they were recorded: "
+                           "tools/paper SIZE --report-only --out %s redraws it)" % (path, d))
+        if res.get("size") != size:
+            raise BadInput("%s: a %s run, not %s" % (path, res.get("size"), size))
+        runs.append((d, res))
+    claims = [v["claim"] for v in runs[0][1]["sec4"]]
+    for d, res in runs[1:]:
+        if [v["claim"] for v in res["sec4"]] != claims:
+            raise BadInput("%s: other Sec. IV claims than %s's" % (d, dirs[0]))
+
+    def head(d, res):
+        s = res["drive_settings"]
+        return "%s: %g g, %g Hz, %g s%s" % (os.path.basename(os.path.normpath(d)),
+                                           s["accel"] / G, s["freq"], s["duration"], "".join(
+                                               ", %s %s" % (k, s[k]) for k in sorted(s)
+                                               if k in ("gamma_n", "gamma_s")))
+    lines = ["| paper's claim | " + " | ".join(head(d, r) for d, r in runs) + " |",
+             "|---" * (1 + len(runs)) + "|"]
+    for k, claim in enumerate(claims):
+        lines.append("| %s | %s |" % (claim, " | ".join(r["sec4"][k]["verdict"] for _, r in runs)))
+    return lines

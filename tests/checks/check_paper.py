@@ -23,8 +23,8 @@ FIGURES = ["fig1_network", "fig2_kinetic_energy", "fig3_depth_gravity", "fig4_am
 
 
 def numbers(tree, prefix=""):
-    """Every number of a results.json tree, by its path (None where a measure
-    found nothing, e.g. no phase line)."""
+    """Every number (and text: verdicts) of a results.json tree, by its path
+    (None where a measure found nothing, e.g. no phase line)."""
     items = tree.items() if isinstance(tree, dict) else enumerate(tree)
     for key, value in items:
         if key == "run":            # a drive's wall time and ranks: not a result
@@ -46,7 +46,10 @@ PHASE_MEASURES = ("corr", "corr_cos", "amplitude_corr", "phase_cos", "column_pha
 
 def differ(key, a, b):
     """Difference of two results over its tolerance: relative 1e-9, or
-    absolute 1e-8 for PHASE_MEASURES; 0 for two Nones or two NaNs."""
+    absolute 1e-8 for PHASE_MEASURES; 0 for two Nones or two NaNs; for text
+    (a verdict, the size) 0 if equal, else inf."""
+    if isinstance(a, str) or isinstance(b, str):
+        return 0.0 if a == b else float("inf")
     if a is None or b is None:
         return 0.0 if a is b else float("inf")
     if math.isnan(a) or math.isnan(b):
@@ -252,6 +255,27 @@ def check_drive_settings(out, scratch):
             proc.stdout + proc.stderr
     print("--drive: 2 drives rerun with the damping and 1 g, the wall measured against 1 g; "
           "a report asked of other settings refused")
+    # the two runs' Sec. IV verdicts side by side, as their reports have them
+    proc = subprocess.run(cmd[:3] + ["--matrix", out, other], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    lines = proc.stdout.splitlines()
+    assert "1 g, 100 Hz, 0.04 s, gamma_n 100 |" in lines[0] and "0.5 g, 100 Hz, 0.04 s |" in \
+        lines[0], lines[0]
+    for d, body in ((out, lines[2:]), (other, lines[2:])):
+        rows = [r for r in open(os.path.join(d, "report.md")).read().splitlines()
+                if r.startswith("|") and "**" in r and "continuous" not in r]
+        sec4 = rows[-len(body):]
+        col = 1 if d == out else 2
+        assert [r.rsplit("| **", 1)[1].split("**")[0] for r in sec4] == \
+            [b.split(" | ")[col].strip(" |") for b in body], d
+    for bad, pattern in ((os.path.join(scratch, "none"), "no results.json"),):
+        proc = subprocess.run(cmd[:3] + ["--matrix", out, bad], capture_output=True, text=True)
+        assert proc.returncode == 1 and pattern in proc.stderr, proc.stderr
+    proc = subprocess.run([cmd[0], cmd[1], "quick", "--matrix", out], capture_output=True,
+                          text=True)
+    assert proc.returncode == 1 and "a test run, not quick" in proc.stderr, proc.stderr
+    print("--matrix: %d Sec. IV verdicts of 2 runs side by side, as in their reports; a "
+          "directory without results and another size refused" % len(lines[2:]))
 
 
 def _nan_in(lines, column):
