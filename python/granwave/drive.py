@@ -76,6 +76,9 @@ def lockin_maps(d, nx, path="window", snapshot=True, start=None):
     path if the beads are not such rows or not start's beads."""
     d = window_columns(d, path, snapshot)
     if start is None:
+        if not snapshot:
+            raise BadInput("%s: a window without the snapshot displacement needs the drive's "
+                           "start (drive_start of the last window)" % path)
         start = drive_start(d)
     if not np.array_equal(d["id"], start["id"]):
         raise BadInput("%s: not the beads of the drive's last window (atom IDs differ): "

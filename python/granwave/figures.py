@@ -124,8 +124,9 @@ def _colour_norm(values):
 
 
 def bead_map(ax, fig, g, values, label, cmap, norm, ticks=None, tick_format=None):
-    """Each bead a disc of its diameter at its real position (the odd rows'
-    half-diameter offset kept); NaN values (held components) are left out."""
+    """Each bead a disc of its diameter where it sat when the drive started
+    (the grid's positions, drive.lockin_maps; the odd rows' half-diameter
+    offset kept); NaN values (held components) are left out."""
     ok = np.isfinite(values)
     x, y = g["x"][ok] * MM, g["y"][ok] * MM
     d = g["diameter"][ok] * MM

@@ -163,15 +163,19 @@ def drive_data(out, sc, key):
     made = json.load(open(os.path.join(out, "made.json"))).get(name, {})
     meta["run"] = dict(wall=made.get("wall", float("nan")), np=made.get("np", 0))
     if "made_from" in made:
-        # the report's drive settings are those the drive ran with
+        # the report's drive settings are those the drive ran with, and a
+        # drive that did not finish may have left another run's window dumps
+        if made.get("state") != "done":
+            raise BadInput("%s: its last run did not finish (made.json: %s); tools/paper with "
+                           "its settings continues it" % (name, made.get("state")))
         ran = made["made_from"]["variables"]
         for k in DRIVE_VARS:
             want = sc[k] if k in ("duration", "window") else sc["drive"].get(k)
             got = ran.get(k)
             if (want is None) != (got is None) or (got is not None and float(got) != float(want)):
-                raise BadInput("%s ran with %s %s, not the %s %s asked for (tools/paper "
-                               "--drive %s=VALUE as the run was made)" % (
-                                   name, k, got or "of in.drive", k, want or "of in.drive", k))
+                raise BadInput("%s ran with %s %s, not the %s %s asked for (%s)" % (
+                    name, k, got or "of in.drive", k, want or "of in.drive",
+                    "without --drive %s" % k if got is None else "--drive %s=%s" % (k, got)))
     return windows, course, bonds, meta
 
 
@@ -662,10 +666,13 @@ def verdict_matrix(size, dirs):
         path = os.path.join(d, "results.json")
         if not os.path.exists(path):
             raise BadInput("%s: no results.json (tools/paper SIZE --out %s makes it)" % (d, d))
-        res = json.load(open(path))
+        try:
+            res = json.load(open(path))
+        except ValueError as e:
+            raise BadInput("%s: not a results.json (%s)" % (path, e))
         if "sec4" not in res:
             raise BadInput("%s: no Sec. IV verdicts (a report before they were recorded: "
-                           "tools/paper SIZE --report-only --out %s redraws it)" % (path, d))
+                           "tools/paper %s --report-only --out %s redraws it)" % (path, size, d))
         if res.get("size") != size:
             raise BadInput("%s: a %s run, not %s" % (path, res.get("size"), size))
         runs.append((d, res))
@@ -676,10 +683,9 @@ def verdict_matrix(size, dirs):
 
     def head(d, res):
         s = res["drive_settings"]
-        return "%s: %g g, %g Hz, %g s%s" % (os.path.basename(os.path.normpath(d)),
-                                           s["accel"] / G, s["freq"], s["duration"], "".join(
-                                               ", %s %s" % (k, s[k]) for k in sorted(s)
-                                               if k in ("gamma_n", "gamma_s")))
+        return "%s: %g g, %g Hz, %g s, windows of %d%s" % (
+            d, s["accel"] / G, s["freq"], s["duration"], s["window"], "".join(
+                ", %s %s" % (k, s[k]) for k in sorted(s) if k in ("gamma_n", "gamma_s")))
     lines = ["| paper's claim | " + " | ".join(head(d, r) for d, r in runs) + " |",
              "|---" * (1 + len(runs)) + "|"]
     for k, claim in enumerate(claims):

@@ -421,8 +421,7 @@ def against(scan, results, others, D, title=None):
             lines.append("")
     with open(os.path.join(scan.outdir, "against.md"), "w") as out:
         out.write("\n".join(lines))
-    with open(os.path.join(scan.outdir, "against.json"), "w") as out:
-        json.dump(dict(rows=rows, summary=summary), out, indent=1)
+    write_json(os.path.join(scan.outdir, "against.json"), dict(rows=rows, summary=summary))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -246,21 +246,38 @@ def check_drive_settings(out, scratch):
     report = open(os.path.join(other, "report.md")).read()
     assert "continuous drive (100 Hz, 1 g)" in report and \
         "Both drives ran with in.drive -var accel 9.81 -var gamma_n 100" in report, report
-    for argv, pattern in (([], r"ran with accel 9.81, not the accel of in.drive"),
+    for argv, pattern in (([], r"ran with accel 9.81, not the accel of in.drive asked for "
+                               r"\(--drive accel=9.81\)"),
                           (["--drive", "accel=9.81"], r"ran with gamma_n 100, not the gamma_n "
-                           "of in.drive")):
+                           "of in.drive"),
+                          (["--drive", "accel=9.81", "--drive", "gamma_n=100", "--drive",
+                            "gamma_s=1"], r"ran with gamma_s of in.drive, not the gamma_s 1 "
+                           r"asked for \(without --drive gamma_s\)")):
         proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + argv,
                               capture_output=True, text=True)
         assert proc.returncode == 1 and re.search("ERROR: .*" + pattern, proc.stderr), \
             proc.stdout + proc.stderr
+    # a drive whose last run did not finish may have left another run's dumps
+    made = json.load(open(os.path.join(other, "made.json")))
+    made["drive_mono_16x8_g9.81"]["state"] = "running"
+    json.dump(made, open(os.path.join(other, "made.json"), "w"))
+    proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + cmd[7:],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and "its last run did not finish" in proc.stderr, proc.stderr
+    made["drive_mono_16x8_g9.81"]["state"] = "done"
+    json.dump(made, open(os.path.join(other, "made.json"), "w"))
+    for bad in ("freq=inf", "accel=1e999", "accel=-4.905", "window=0", "duration=abc"):
+        proc = subprocess.run(cmd[:3] + ["--drive", bad], capture_output=True, text=True)
+        assert proc.returncode == 2 and "needs a finite number" in proc.stderr, (bad, proc.stderr)
     print("--drive: 2 drives rerun with the damping and 1 g, the wall measured against 1 g; "
-          "a report asked of other settings refused")
+          "a report asked of other settings or of an unfinished drive refused; infinite, "
+          "negative and non-numeric settings refused")
     # the two runs' Sec. IV verdicts side by side, as their reports have them
     proc = subprocess.run(cmd[:3] + ["--matrix", out, other], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     lines = proc.stdout.splitlines()
-    assert "1 g, 100 Hz, 0.04 s, gamma_n 100 |" in lines[0] and "0.5 g, 100 Hz, 0.04 s |" in \
-        lines[0], lines[0]
+    assert "%s: 1 g, 100 Hz, 0.04 s, windows of 1, gamma_n 100 |" % other in lines[0] and \
+        "%s: 0.5 g, 100 Hz, 0.04 s, windows of 1 |" % out in lines[0], lines[0]
     for d, body in ((out, lines[2:]), (other, lines[2:])):
         rows = [r for r in open(os.path.join(d, "report.md")).read().splitlines()
                 if r.startswith("|") and "**" in r and "continuous" not in r]

@@ -9,7 +9,7 @@ frequency grid at its edges; the rearrangement measures (a map against
 itself, against itself scaled by 2, against the same with its spots moved);
 where the response opens bonds (bond_swings, bond_changes: a rigid
 translation opens none, a uniform strain the horizontal bonds at the
-planted acceleration and the inclined ones at 4 x, gaps close there).
+planted threshold and the inclined ones at 4 x, gaps close there).
 Then on a static 16 x 8 packing: inputs/in.response equals compute
 linear/response of the same state by another deck
 (tests/decks/linear_state.lmp) to the dump's digits, serial and np 2;
@@ -112,7 +112,7 @@ def check_planted_bonds(tmp):
     rigid translation moves no bond; a uniform x strain (a_x linear in x,
     0 at the far wall) swings each horizontal bond 4 times as much as an
     inclined one (n_x = 1/2 over half the x distance), so that at 150 Hz the
-    horizontal ones open at the planted acceleration and the inclined ones
+    horizontal ones open at the planted threshold and the inclined ones
     at 4 times it, beyond the decks' 0.5 g; with a gap of 1e-4 D instead
     no bond touches and the gaps close at the same accelerations."""
     r, c = np.mgrid[0:NR, 0:NC]

@@ -10,17 +10,14 @@ RUN = sys.argv[1]    # the directory of the drive and the linear response
 from granwave import drive as dr, io, scan, report
 D = 1e-3
 NX = 256
-out = {}
-grids = {}
-# the maps on the lattice of the drive's start (drive.lockin_maps): at x 0.01
+# the maps on the lattice of the drive's start (report.drive_grids): at x 0.01
 # surface beads hop up to 1 D
-windows = {}
-for w, suffix in (("early", ".early.dump"), ("prev", ".prev.dump"), ("last", ".dump")):
-    path = os.path.join(RUN, "drive_poly_d0.01" + suffix)
-    windows[w] = (path, io.read_dump(path)[1])
-start = dr.drive_start(dr.window_columns(windows["last"][1], windows["last"][0]))
-for w, (path, d) in windows.items():
-    grids[w] = dr.lockin_maps(d, NX, path, True, start)
+windows, meta, paths = {}, {}, {}
+for w, suffix in report.WINDOWS:
+    paths[w] = os.path.join(RUN, "drive_poly_d0.01" + suffix)
+    step, windows[w] = io.read_dump(paths[w])
+    meta[w + "_time"] = step * 5e-7
+grids = report.drive_grids(windows, meta, NX, paths.get)
 last, prev, early = grids["last"], grids["prev"], grids["early"]
 for name, g in (("last", last), ("prev", prev), ("early", early)):
     p = dr.peaks(g["ax_amp"], g["x"], g["y"], D)
@@ -51,6 +48,7 @@ print("full run's poly drive (decks' damping): %d peaks, irregularity %.3g" % (p
 # the linear response of its starting state (scan.bond_swings)
 bd = scan.bond_swings(last, 100.0, D)
 bl = scan.bond_swings(lin, 100.0, D)
+assert (bd["id1"] == bl["id1"]).all() and (bd["id2"] == bl["id2"]).all(), "other bonds"
 t = bd["overlap"] > 0
 print("touching bonds: drive start %d, linear %d (static overlaps %.2g m apart at most)" % (
     t.sum(), (bl["overlap"] > 0).sum(), np.abs(bd["overlap"] - bl["overlap"]).max()))
