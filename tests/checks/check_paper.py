@@ -209,6 +209,21 @@ def check_maps(out, scratch):
                           capture_output=True, text=True)
     assert proc.returncode == 1 and "ERROR: --from-maps: no mono and poly window maps of size " \
         "test" in proc.stderr, proc.stdout + proc.stderr
+    # bench/drive-dt --maps: two map files compared as the bench compares runs
+    meta, w = granwave_io.read_maps(os.path.join(scratch, "drive_mono.npz"))
+    for cols in w.values():
+        if "ax_amp" in cols:
+            cols["ax_amp"] = cols["ax_amp"] * np.float32(1.001)
+    granwave_io.write_maps(os.path.join(scratch, "scaled.npz"), w, meta)
+    bench = os.path.join(os.path.dirname(tools), "bench", "drive-dt")
+    out_ = subprocess.run([bench, "--maps", os.path.join(scratch, "drive_mono.npz"),
+                           os.path.join(scratch, "scaled.npz")], capture_output=True, text=True,
+                          check=True).stdout
+    rows = [r.split(" | ") for r in out_.splitlines() if r.startswith("| early") or
+            r.startswith("| prev") or r.startswith("| last")]
+    assert len(rows) == 3 and all(abs(float(r[2]) - 1e-3) < 2e-6 and float(r[4]) == 0
+                                  for r in rows), out_
+    print("bench/drive-dt --maps: x amplitudes x 1.001 read as a largest difference of 1e-3")
     # a map file without a column, or not a map file at all
     meta, w = granwave_io.read_maps(os.path.join(scratch, "drive_mono.npz"))
     del w["last"]["uy_mean"]
