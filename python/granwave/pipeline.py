@@ -78,6 +78,14 @@ DRIVE_DT = DRIVE["dt"]
 DRIVE_VARS = ("freq", "accel", "gamma_n", "gamma_s", "duration", "window")
 
 
+def drive_variables(size, drive=None):
+    """in.drive's -var settings of a size's two drives but in and out: the
+    size's duration and window, and drive's ({variable of DRIVE_VARS: value
+    as text}) over them."""
+    s = SIZES[size]
+    return dict(dict(duration=s["duration"], window=s["window"]), **dict(drive or {}))
+
+
 def packing_name(disperse, nx, ny, g):
     return "%s_%dx%d_g%g" % (disperse, nx, ny, g)
 
@@ -104,7 +112,7 @@ def scenes(size, drive=None):
     nx, ny = s["NX"], s["NY"]
     mono, poly = packing_name("mono", nx, ny, G), packing_name("poly", nx, ny, G)
     return dict(
-        mono=pulse_name(mono, 0.01), poly=pulse_name(poly, 0.01),
+        size=size, mono=pulse_name(mono, 0.01), poly=pulse_name(poly, 0.01),
         amplitudes={A: pulse_name(mono, A) for A in AMPLITUDES},
         gravities=gravities(size),
         gravity={g: pulse_name(packing_name("mono", nx, ny, g), 0.01) for g in gravities(size)},
@@ -152,8 +160,8 @@ def tasks(size, drive=None):
         name = drive_name(pack)
         out[name] = Task(name, "in.drive", name + ".dump", [pack], s["DNX"] * s["DNY"],
                          round(sc["duration"] / DRIVE_DT), resume=name + ".restart",
-                         **dict(dict(duration=s["duration"], window=s["window"]),
-                                **sc["drive"], out=name, **{"in": pack + ".eq"}))
+                         **dict(drive_variables(size, drive), out=name,
+                                **{"in": pack + ".eq"}))
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]
     runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"] // 2, G, 0.01),
              ("mono", s["NY"], gravities(size)[1], 0.01)]

@@ -14,7 +14,7 @@ from . import drive as dr
 from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                          read_maps, read_speed, read_timestep, write_maps)
-from .pipeline import DRIVE_VARS, G, POLY_P, scenes
+from .pipeline import DRIVE_VARS, G, POLY_P, drive_variables, scenes
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -136,6 +136,19 @@ def maps_file(size, key):
     return os.path.join(ROOT, "doc", "figures", size, "maps", "drive_%s.npz" % key)
 
 
+def read_windows(prefix, dt):
+    """A drive's three window dumps PREFIX.dump, .prev.dump, .early.dump
+    ({window: columns, as drive.window_columns}) and meta: their steps and
+    end times at the time step dt."""
+    windows, meta = {}, {}
+    for w, suffix in WINDOWS:
+        path = prefix + suffix
+        step, d = read_dump(path)
+        windows[w] = dr.window_columns(d, path)
+        meta[w + "_step"], meta[w + "_time"] = step, step * dt
+    return windows, meta
+
+
 def drive_data(out, sc, key):
     """One drive's data for Sec. IV: its windows ({window: columns, as
     drive.window_columns}), the expansion's time course, the loaded
@@ -144,12 +157,8 @@ def drive_data(out, sc, key):
     the run's outputs in out."""
     name = sc["drive_" + key]
     dt = timestep(out, name)
-    windows, meta = {}, dict(dt=dt)
-    for w, suffix in WINDOWS:
-        path = os.path.join(out, name + suffix)
-        step, d = read_dump(path)
-        windows[w] = dr.window_columns(d, path)
-        meta[w + "_step"], meta[w + "_time"] = step, step * dt
+    windows, meta = read_windows(os.path.join(out, name), dt)
+    meta["dt"] = dt
     log = open(os.path.join(out, "logs", name + ".log")).read()
     meta["window_cycles"] = int(float(re.findall(r"^drive: (\S+) whole cycles", log, re.M)[-1]))
     course = read_course(os.path.join(out, name + ".ycourse"))
@@ -168,10 +177,9 @@ def drive_data(out, sc, key):
         if made.get("state") != "done":
             raise BadInput("%s: its last run did not finish (made.json: %s); tools/paper with "
                            "its settings continues it" % (name, made.get("state")))
-        ran = made["made_from"]["variables"]
+        ran, asked = made["made_from"]["variables"], drive_variables(sc["size"], sc["drive"])
         for k in DRIVE_VARS:
-            want = sc[k] if k in ("duration", "window") else sc["drive"].get(k)
-            got = ran.get(k)
+            want, got = asked.get(k), ran.get(k)
             if (want is None) != (got is None) or (got is not None and float(got) != float(want)):
                 raise BadInput("%s ran with %s %s, not the %s %s asked for (%s)" % (
                     name, k, got or "of in.drive", k, want or "of in.drive",

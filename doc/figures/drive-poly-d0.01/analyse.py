@@ -7,17 +7,14 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 RUN = sys.argv[1]    # the directory of the drive and the linear response
-from granwave import drive as dr, io, scan, report
+from granwave import drive as dr, scan, report
 D = 1e-3
 NX = 256
 # the maps on the lattice of the drive's start (report.drive_grids): at x 0.01
 # surface beads hop up to 1 D
-windows, meta, paths = {}, {}, {}
-for w, suffix in report.WINDOWS:
-    paths[w] = os.path.join(RUN, "drive_poly_d0.01" + suffix)
-    step, windows[w] = io.read_dump(paths[w])
-    meta[w + "_time"] = step * 5e-7
-grids = report.drive_grids(windows, meta, NX, paths.get)
+prefix = os.path.join(RUN, "drive_poly_d0.01")
+windows, meta = report.read_windows(prefix, 5e-7)
+grids = report.drive_grids(windows, meta, NX, lambda w: prefix + dict(report.WINDOWS)[w])
 last, prev, early = grids["last"], grids["prev"], grids["early"]
 for name, g in (("last", last), ("prev", prev), ("early", early)):
     p = dr.peaks(g["ax_amp"], g["x"], g["y"], D)

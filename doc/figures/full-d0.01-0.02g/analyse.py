@@ -20,13 +20,9 @@ D, NX, FREQ = 1e-3, 256, 100.0
 run, linear = sys.argv[1], dict(mono=sys.argv[2], poly=sys.argv[3])
 dt = io.inputs_params("in.drive")["dt"]
 for key in ("mono", "poly"):
-    name = "drive_%s_256x256_g9.81" % key
-    windows, meta, paths = {}, {}, {}
-    for w, suffix in report.WINDOWS:
-        paths[w] = os.path.join(run, name + suffix)
-        step, windows[w] = io.read_dump(paths[w])
-        meta[w + "_time"] = step * dt
-    g = report.drive_grids(windows, meta, NX, paths.get)["last"]
+    prefix = os.path.join(run, "drive_%s_256x256_g9.81" % key)
+    windows, meta = report.read_windows(prefix, dt)
+    g = report.drive_grids(windows, meta, NX, lambda w: prefix + dict(report.WINDOWS)[w])["last"]
     lin = scan.response_grid(linear[key], D)
     a, b = dr.interior(g["ax_amp"] * np.exp(1j * g["ax_phase"])), scan.complex_x(lin)
     corr = abs(np.vdot(a, b)) / (np.linalg.norm(a) * np.linalg.norm(b))
