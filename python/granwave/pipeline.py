@@ -232,10 +232,6 @@ class Runner:
         if not (os.path.isfile(self.lmp) and os.access(self.lmp, os.X_OK)):
             sys.exit("ERROR: %s is not an executable; build it (tools/test) or give --lmp PATH"
                      % self.lmp)
-        try:
-            os.makedirs(os.path.join(outdir, "logs"), exist_ok=True)
-        except OSError as e:
-            sys.exit("ERROR: cannot create the output directory %s: %s" % (outdir, e.strerror))
         self.made_path = os.path.join(outdir, "made.json")
         try:
             self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
@@ -351,16 +347,26 @@ class Runner:
         return "[%d/%d] %s | overall ETA ~%s" % (len(done), len(todo), ", ".join(parts),
                                                 _duration(left / self.jobs))
 
-    def run_all(self, todo, jobs):
-        """Run the tasks not made from exactly today's inputs, at most jobs at a
-        time, each once its dependencies are done."""
-        self.jobs = jobs
+    def plan(self, todo):
+        """(the tasks to run, the names of those of them that resume, the names
+        of the tasks reused) against OUT/made.json; prints the one-line summary."""
         self.stamp = self.stamps(todo)
         done = {t.name for t in todo if self.is_done(t)}
         pending = [t for t in todo if t.name not in done]
         resumed = [t.name for t in pending if self.resumable(t)]
         print("%d runs to do (%s), %d reused from %s"
               % (len(pending), "%d resumed" % len(resumed), len(done), self.outdir), flush=True)
+        return pending, resumed, done
+
+    def run_all(self, todo, jobs):
+        """Run the tasks not made from exactly today's inputs, at most jobs at a
+        time, each once its dependencies are done."""
+        self.jobs = jobs
+        try:
+            os.makedirs(os.path.join(self.outdir, "logs"), exist_ok=True)
+        except OSError as e:
+            sys.exit("ERROR: cannot create the output directory %s: %s" % (self.outdir, e.strerror))
+        pending, _, done = self.plan(todo)
         # seconds per atom-step for the ETA: 25 ns serial until runs have finished
         rate, work, spent = 25e-9 / self.np, 0.0, 0.0
         with ThreadPoolExecutor(jobs) as pool:

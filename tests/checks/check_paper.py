@@ -310,6 +310,29 @@ def check_drive_settings(out, scratch):
           "directory without results and another size refused" % len(lines[2:]))
 
 
+def check_dry_run(out, scratch):
+    """--dry-run lists what a run would make and makes nothing: none of a
+    finished run, its two drives under other settings, every run of a new
+    directory (which it does not create); a bad argument is refused."""
+    paper = ["/usr/bin/python3", os.path.join(tools, "paper"), "test", "--lmp",
+             os.environ["GRANWAVE_LMP"], "--dry-run"]
+    made = open(os.path.join(out, "made.json")).read()
+    new = os.path.join(scratch, "dry")
+    for argv, todo in ((["--out", out], []),
+                       (["--out", out, "--drive", "accel=1"],
+                        ["drive_mono_16x8_g9.81", "drive_poly_16x8_g9.81"]),
+                       (["--out", new], [t.name for t in pipeline.tasks("test")])):
+        proc = subprocess.run(paper + argv, capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        lines = proc.stdout.splitlines()
+        assert lines[0].startswith("%d runs to do" % len(todo)) and \
+            [w.strip() for w in lines[1:]] == todo, proc.stdout
+    assert open(os.path.join(out, "made.json")).read() == made and not os.path.exists(new)
+    proc = subprocess.run(paper + ["--out", new, "--bogus"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "unrecognized arguments: --bogus" in proc.stderr, proc.stderr
+    print("--dry-run: 0, 2 and %d runs listed, nothing made; a bad argument refused" % len(todo))
+
+
 def _nan_in(lines, column):
     """The first atom line of a dump with nan in the given column."""
     head = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
@@ -346,6 +369,7 @@ with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as out2
     check_resume(out)
     check_maps(out, out2)
     check_drive_settings(out, out2)
+    check_dry_run(out, out2)
 
 assert serial.keys() == parallel.keys()
 # means of overlaps that are ~0 on average are the most sensitive: 6e-12 measured
