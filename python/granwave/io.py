@@ -12,10 +12,12 @@ that the analyses share.
   write_maps(path, windows, meta) / read_maps(path)
                      a drive's window maps as compressed float32 (doc/figures/full/maps)
   lattice(x, y, nx)  atom indices as idx[row, column] (row 0 lowest, columns by x)
+  write_json(path, res)  a tool's results as strict JSON (a missing measure: null)
   BadInput           what the readers raise for a file that is not what they expect
 """
 import functools
 import json
+import math
 import os
 import re
 import zipfile
@@ -254,6 +256,29 @@ def lattice(x, y, nx):
     for r in range(idx.shape[0]):
         idx[r] = idx[r][np.argsort(x[idx[r]])]
     return idx
+
+
+def plain(o):
+    """A results tree as plain JSON values: without the lines' point sets (line_fit's
+    "points"), which are the maps' business, not the results'; numpy arrays
+    and scalars as lists and numbers; a number that is not finite (a measure
+    that has none: nan; the decay length of a profile that does not decay:
+    inf) as null, which strict JSON readers take."""
+    if isinstance(o, dict):
+        return {k: plain(v) for k, v in o.items() if k != "points"}
+    if isinstance(o, (list, tuple)):
+        return [plain(v) for v in o]
+    if hasattr(o, "tolist"):
+        return plain(o.tolist())
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
+    return o
+
+
+def write_json(path, res):
+    """res as strict JSON (plain): the one writer of the tools' results files."""
+    with open(path, "w") as f:
+        json.dump(plain(res), f, indent=1, allow_nan=False)
 
 
 if __name__ == "__main__":

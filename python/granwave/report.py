@@ -13,7 +13,7 @@ from . import analysis as an
 from . import drive as dr
 from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
-                         read_maps, read_speed, read_timestep, write_maps)
+                 read_maps, read_speed, read_timestep, write_json, write_maps)
 from .pipeline import DRIVE_VARS, G, POLY_P, drive_variables, scenes
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
@@ -618,29 +618,6 @@ def markdown(size, sc, res, figs, timings):
         lines.append("| %s | %.1f | %d |" % (name, t["wall"], t["np"]))
     lines.append("| total | %.1f | |" % sum(t["wall"] for t in timings.values()))
     return "\n".join(lines) + "\n"
-
-
-def _plain(o):
-    """res as plain JSON values: without the lines' point sets (line_fit's
-    "points"), which are the maps' business, not the results'; numpy arrays
-    and scalars as lists and numbers; a number that is not finite (a measure
-    that has none: nan; the decay length of a profile that does not decay:
-    inf) as null, which strict JSON readers take."""
-    if isinstance(o, dict):
-        return {k: _plain(v) for k, v in o.items() if k != "points"}
-    if isinstance(o, (list, tuple)):
-        return [_plain(v) for v in o]
-    if hasattr(o, "tolist"):
-        return _plain(o.tolist())
-    if isinstance(o, float) and not math.isfinite(o):
-        return None
-    return o
-
-
-def write_json(path, res):
-    """res as strict JSON (_plain)."""
-    with open(path, "w") as f:
-        json.dump(_plain(res), f, indent=1, allow_nan=False)
 
 
 def write(out, size, maps=False, drive=None):

@@ -46,7 +46,7 @@ import numpy as np
 from . import ROOT, cli, drive, io, pipeline
 from .front import row_length
 from .modes import read_table
-from .report import write_json
+from .io import write_json
 
 INPUTS = os.path.join(ROOT, "inputs")
 COLUMNS = {"c_lin[1]": "ax_amp", "c_lin[2]": "ax_phase", "c_lin[3]": "ay_amp",
