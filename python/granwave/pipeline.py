@@ -86,6 +86,17 @@ def drive_variables(size, drive=None):
     return dict(dict(duration=s["duration"], window=s["window"]), **dict(drive or {}))
 
 
+# in.response's settings that a drive shares with the linear response of its
+# starting state (the report's reference)
+LINEAR_VARS = ("freq", "accel", "gamma_n", "gamma_s")
+
+
+def linear_variables(drive=None):
+    """in.response's -var settings of the drives' linear reference: drive's
+    (as drive_variables') of LINEAR_VARS; the decks' values otherwise."""
+    return {k: v for k, v in dict(drive or {}).items() if k in LINEAR_VARS}
+
+
 def packing_name(disperse, nx, ny, g):
     return "%s_%dx%d_g%g" % (disperse, nx, ny, g)
 
@@ -96,6 +107,10 @@ def pulse_name(pack, A):
 
 def drive_name(pack):
     return "drive_%s" % pack
+
+
+def linear_name(pack):
+    return "linear_%s" % pack
 
 
 def gravities(size):
@@ -119,6 +134,8 @@ def scenes(size, drive=None):
         half=pulse_name(packing_name("mono", nx, ny // 2, G), 0.01),
         drive_mono=drive_name(packing_name("mono", s["DNX"], s["DNY"], G)),
         drive_poly=drive_name(packing_name("poly", s["DNX"], s["DNY"], G)),
+        linear_mono=linear_name(packing_name("mono", s["DNX"], s["DNY"], G)),
+        linear_poly=linear_name(packing_name("poly", s["DNX"], s["DNY"], G)),
         NX=nx, NY=ny, DNX=s["DNX"], DNY=s["DNY"],
         duration=float(drive.get("duration", s["duration"])),
         window=int(float(drive.get("window", s["window"]))),
@@ -162,6 +179,12 @@ def tasks(size, drive=None):
                          round(sc["duration"] / DRIVE_DT), resume=name + ".restart",
                          **dict(drive_variables(size, drive), out=name,
                                 **{"in": pack + ".eq"}))
+        # the linear response of the drive's starting state at its frequency,
+        # acceleration and damping (compute linear/response, seconds)
+        lin = linear_name(pack)
+        out[lin] = Task(lin, "in.response", lin + ".dump", [pack], s["DNX"] * s["DNY"], 0,
+                        **dict(linear_variables(drive), out=lin + ".dump",
+                               **{"in": pack + ".eq"}))
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]
     runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"] // 2, G, 0.01),
              ("mono", s["NY"], gravities(size)[1], 0.01)]

@@ -14,7 +14,8 @@ from . import drive as dr
 from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                  read_maps, read_speed, read_timestep, write_json, write_maps)
-from .pipeline import DRIVE_VARS, G, POLY_P, drive_variables, scenes
+from .pipeline import DRIVE_VARS, G, LINEAR_VARS, POLY_P, drive_variables, linear_variables, scenes
+from .scan import against_linear, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -187,6 +188,26 @@ def drive_data(out, sc, key):
     return windows, course, bonds, meta
 
 
+def linear_reference(out, sc, key):
+    """The linear response of a drive's starting state (pipeline's linear
+    task: in.response at the drive's settings) on the lattice grid, or None
+    where out has none; a BadInput if it was made with other settings than
+    the drive's or did not finish."""
+    name = sc["linear_" + key]
+    path = os.path.join(out, name + ".dump")
+    if not os.path.exists(path):
+        return None
+    made = json.load(open(os.path.join(out, "made.json"))).get(name, {})
+    ran = made.get("made_from", {}).get("variables", {})
+    asked = linear_variables(sc["drive"])
+    if made.get("state") != "done" or any(
+            (k in ran) != (k in asked) or (k in ran and float(ran[k]) != float(asked[k]))
+            for k in LINEAR_VARS):
+        raise BadInput("%s: not made with the drives' settings, or it did not finish "
+                       "(made.json); tools/paper with the drives' settings remakes it" % path)
+    return response_grid(path, D)
+
+
 def save_maps(path, windows, course, bonds, meta):
     """drive_data's output as one map file (granwave_io.write_maps), the
     snapshot displacement of the last window only."""
@@ -284,6 +305,9 @@ def drives(out, size, sc, res, maps=False):
         res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, sc["freq"], sc["accel"]),
                                    window_cycles=cycles, network=meta["network"],
                                    run=dict(meta["run"], name=name), dt=float(meta["dt"]))
+        lin = linear_reference(out, sc, key)
+        if lin is not None:
+            res["drive_" + key]["linear"] = against_linear(w["last"], lin, sc["freq"], D)
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])
@@ -516,6 +540,32 @@ def drive_rows(res, sc):
     return rows + [""]
 
 
+def linear_rows(res, sc):
+    """The drives against the linear response of their starting states."""
+    rows = ["### The drives against the linear response of their starting states", ""]
+    lm, lp = (res["drive_%s" % k].get("linear") for k in ("mono", "poly"))
+    if lm is None or lp is None:
+        return rows + ["Not computed: tools/paper %s --out DIR (without --report-only) runs the "
+                       "two responses (compute linear/response, seconds)." % sc["size"], ""]
+    rows += ["compute linear/response (inputs/in.response) of the equilibrated state each "
+             "drive starts from, at the drive's frequency, acceleration and damping, against "
+             "the drive's last window; a bond opens where its oscillation (the drive's first "
+             "harmonic) reaches its static overlap.", "",
+             "| | mono | poly |", "|---|---|---|"]
+    for label, fmt in (
+            ("complex correlation of the x maps (interior; 1: the same map)",
+             lambda d: _f(d["corr"], 4)),
+            ("x peaks (Sec. IV's measure): drive / linear response",
+             lambda d: "%d / %d" % (d["peaks_drive"], d["peaks_linear"])),
+            ("touching bonds that open every cycle: drive / linear prediction",
+             lambda d: "%s / %s of %d" % (_f(d["open_drive"], 3), _f(d["open_linear"], 3),
+                                          d["touching"])),
+            ("a bond's swing in the drive over the linear prediction (median)",
+             lambda d: _f(d["swing_ratio"], 3))):
+        rows.append("| %s | %s | %s |" % (label, fmt(lm), fmt(lp)))
+    return rows + [""]
+
+
 def not_passed_text(rows):
     """The rows left out of the depth fits, per run; "in every row" if none."""
     out = ["%s: rows %s" % (name, ", ".join(map(str, r))) for name, r in sorted(rows.items()) if r]
@@ -610,7 +660,7 @@ def markdown(size, sc, res, figs, timings):
         "| polydisperse front a little faster | <v> poly / <v> mono = %s |"
         % _f(res["poly_vs_mono_speed"], 4),
         "",
-    ] + drive_rows(res, sc)
+    ] + drive_rows(res, sc) + linear_rows(res, sc)
     for f in figs:
         lines += ["![%s](%s)" % (f[:-4], f), ""]
     lines += ["## Run times (wall clock, this machine)", "", "| run | s | ranks |", "|---|---|---|"]

@@ -130,6 +130,38 @@ def bond_swings(g, freq, D):
     return out
 
 
+def against_linear(g, lin, freq, D):
+    """A drive's lock-in window g (on the lattice of the drive's start)
+    against the linear response lin of its starting state (response_grid
+    of the same beads): the complex correlation of the x maps over the
+    interior (1: the same map up to one complex factor), the x peaks of
+    both (Sec. IV's measure), and of the touching bonds (overlap > 0 at the
+    drive's start) the fraction that the drive's first harmonic swings
+    beyond their static overlap against the fraction the linear response
+    predicts at the drive's wall amplitude, and the median of a bond's
+    swing in the drive over its predicted swing; a BadInput if the two
+    grids hold other beads."""
+    if g["id"].shape != lin["id"].shape or (g["id"] != lin["id"]).any():
+        raise io.BadInput("the drive's window and the linear response hold other beads at the "
+                          "same lattice sites: not the drive's starting state")
+    a, b = complex_x(g), complex_x(lin)
+    bd, bl = bond_swings(g, freq, D), bond_swings(lin, freq, D)
+    if bd["id1"].shape != bl["id1"].shape or (bd["id1"] != bl["id1"]).any() or \
+            (bd["id2"] != bl["id2"]).any():
+        raise io.BadInput("the drive's window and the linear response have other lattice bonds: "
+                          "not the drive's starting state")
+    touching = bd["overlap"] > 0
+    wall, wall_lin = (float(np.median(m["ax_amp"][:, 0])) for m in (g, lin))
+    return dict(corr=float(abs(np.vdot(b, a)) / (np.linalg.norm(a) * np.linalg.norm(b))),
+                peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
+                peaks_linear=drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D)["n_peaks"],
+                open_drive=float(np.mean(bd["swing"][touching] >= bd["overlap"][touching])),
+                open_linear=float(np.mean(bl["at"][touching] < wall)),
+                swing_ratio=float(np.median(bd["swing"][touching] /
+                                            (bl["swing"][touching] * wall / wall_lin))),
+                touching=int(touching.sum()))
+
+
 def bond_changes(g, freq, D):
     """Where the linear response stops being the drive's (bond_swings): the
     wall accelerations (m/s^2) of the first change of any bond and at which

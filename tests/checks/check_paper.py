@@ -249,7 +249,8 @@ def check_drive_settings(out, scratch):
            os.environ["GRANWAVE_LMP"], "--drive", "accel=9.81", "--drive", "gamma_n=100"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert proc.stdout.startswith("2 runs to do (0 resumed)"), proc.stdout
+    # the drives and the linear responses of their starting states at their settings
+    assert proc.stdout.startswith("4 runs to do (0 resumed)"), proc.stdout
     for key in ("mono", "poly"):
         log = open(os.path.join(other, "logs", "drive_%s_16x8_g9.81.log" % key)).read()
         assert re.search(r"^pair_coeff \* \* (hertz )?\S+ 100 ", log, re.M), "damping not passed"
@@ -272,6 +273,24 @@ def check_drive_settings(out, scratch):
                               capture_output=True, text=True)
         assert proc.returncode == 1 and re.search("ERROR: .*" + pattern, proc.stderr), \
             proc.stdout + proc.stderr
+    # the linear reference was made at the drives' settings: one made at others is refused
+    for key in ("mono", "poly"):
+        lin = got["drive_" + key]["linear"]
+        assert 0 < lin["corr"] <= 1 + 1e-12 and lin["touching"] > 100, lin
+        log = open(os.path.join(other, "logs", "linear_%s_16x8_g9.81.log" % key)).read()
+        assert re.search(r"^fix +drive left wall/drive x sine 2\.48\d*e-05 100$", log, re.M) and \
+            re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M), "settings not passed"
+    assert "### The drives against the linear response of their starting states" in report
+    made = json.load(open(os.path.join(other, "made.json")))
+    kept = made["linear_mono_16x8_g9.81"]["made_from"]["variables"]
+    made["linear_mono_16x8_g9.81"]["made_from"]["variables"] = dict(kept, accel="4.905")
+    json.dump(made, open(os.path.join(other, "made.json"), "w"))
+    proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + cmd[7:],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and "linear_mono_16x8_g9.81.dump: not made with the drives' " \
+        "settings" in proc.stderr, proc.stderr
+    made["linear_mono_16x8_g9.81"]["made_from"]["variables"] = kept
+    json.dump(made, open(os.path.join(other, "made.json"), "w"))
     # a drive whose last run did not finish may have left another run's dumps
     made = json.load(open(os.path.join(other, "made.json")))
     made["drive_mono_16x8_g9.81"]["state"] = "running"
@@ -312,7 +331,8 @@ def check_drive_settings(out, scratch):
 
 def check_dry_run(out, scratch):
     """--dry-run lists what a run would make and makes nothing: none of a
-    finished run, its two drives under other settings, every run of a new
+    finished run, its two drives and their linear references under other
+    settings, every run of a new
     directory (which it does not create); a bad argument is refused."""
     paper = ["/usr/bin/python3", os.path.join(tools, "paper"), "test", "--lmp",
              os.environ["GRANWAVE_LMP"], "--dry-run"]
@@ -320,7 +340,8 @@ def check_dry_run(out, scratch):
     new = os.path.join(scratch, "dry")
     for argv, todo in ((["--out", out], []),
                        (["--out", out, "--drive", "accel=1"],
-                        ["drive_mono_16x8_g9.81", "drive_poly_16x8_g9.81"]),
+                        ["drive_mono_16x8_g9.81", "linear_mono_16x8_g9.81",
+                         "drive_poly_16x8_g9.81", "linear_poly_16x8_g9.81"]),
                        (["--out", new], [t.name for t in pipeline.tasks("test")])):
         proc = subprocess.run(paper + argv, capture_output=True, text=True)
         assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -330,7 +351,7 @@ def check_dry_run(out, scratch):
     assert open(os.path.join(out, "made.json")).read() == made and not os.path.exists(new)
     proc = subprocess.run(paper + ["--out", new, "--bogus"], capture_output=True, text=True)
     assert proc.returncode == 2 and "unrecognized arguments: --bogus" in proc.stderr, proc.stderr
-    print("--dry-run: 0, 2 and %d runs listed, nothing made; a bad argument refused" % len(todo))
+    print("--dry-run: 0, 4 and %d runs listed, nothing made; a bad argument refused" % len(todo))
 
 
 def _nan_in(lines, column):

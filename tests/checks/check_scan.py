@@ -22,7 +22,9 @@ response at twice the frequency with twice the damping (Hertz contacts
 under a fixed weight: stiffness ~ Y^(2/3), so omega ~ Y^(1/3)), to the
 static overlaps' change of the geometry; the bonds' overlaps in the time
 domain swing as bond_swings predicts, to 5 % at half the first change, and
-at 3 x the acceleration where 10 % open, only bonds predicted to open do.
+at 3 x the acceleration where 10 % open, only bonds predicted to open do;
+a drive from the static state is its linear response at 1e-5 g
+(scan.against_linear) and not at 0.5 g.
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -34,7 +36,7 @@ import tempfile
 import numpy as np
 
 import deckcheck as dc
-from granwave import io, scan
+from granwave import io, report, scan
 
 inputs = sys.argv[1]
 D = 1e-3
@@ -202,6 +204,48 @@ def check_bonds_in_time(tmp):
             assert (opened & strong).sum() >= 0.8 * strong.sum()
 
 
+def check_against_linear(tmp):
+    """scan.against_linear, a drive's window against the linear response of
+    its starting state: a response map against itself is the same map with
+    the same bonds; against a map of other beads it is refused. In time
+    (inputs/in.drive from the static 16 x 8 state, 125 Hz, 0.4 s, windows
+    of 5 cycles, the report's grids): at 1e-5 g the drive is the linear
+    response (correlation 1 to 1e-6, a bond's swing as predicted to 2e-3,
+    none opens); at the decks' 0.5 g it is not (correlation below
+    0.99, more than 10 % of the touching bonds open)."""
+    F = 125                 # whole steps a cycle: the windows end on in.drive's samples
+    dc.run(os.path.join(inputs, "in.response"), tmp, 1, inputs=inputs, freq=F, accel=9.81e-5,
+           out="alresp.dump", **{"in": "static.restart"})
+    lin = scan.response_grid(os.path.join(tmp, "alresp.dump"), D)
+    same = scan.against_linear(lin, lin, F, D)
+    assert abs(same["corr"] - 1) < 1e-12 and same["swing_ratio"] == 1, same
+    assert same["open_drive"] == same["open_linear"] and same["peaks_drive"] == same["peaks_linear"]
+    other = dict(lin, id=lin["id"][:, ::-1])
+    try:
+        scan.against_linear(other, lin, F, D)
+        raise AssertionError("a map of other beads was compared")
+    except io.BadInput as e:
+        assert "other beads" in str(e), e
+    dt = io.inputs_params("in.drive")["dt"]
+    for accel in (9.81e-5, 4.905):
+        out = "aldrive%g" % accel
+        dc.run(os.path.join(inputs, "in.drive"), tmp, 1, inputs=inputs, engine="granwave",
+               freq=F, accel=accel, duration=0.4, window=5, out=out,
+               **{"in": "static.restart"})
+        windows, meta = report.read_windows(os.path.join(tmp, out), dt)
+        g = report.drive_grids(windows, meta, 16, lambda w: out)["last"]
+        r = scan.against_linear(g, lin, F, D)
+        print("in.drive at %.3g g against the linear response: %s" % (accel / 9.81, ", ".join(
+            "%s %.10g" % kv for kv in sorted(r.items()))))
+        if accel < 1e-3:
+            # what is left of the start-up after 50 cycles: 1.8e-8 and 2.3e-4 measured
+            # (from a static poly 16 x 8 state over 160 cycles: 1e-12 and 1.2e-8)
+            assert abs(r["corr"] - 1) < 1e-6 and abs(r["swing_ratio"] - 1) < 2e-3, r
+            assert r["open_drive"] == r["open_linear"] == 0, r
+        else:
+            assert r["corr"] < 0.99 and r["open_drive"] > 0.1, r
+
+
 def complex_maps(d, prefix):
     a = [d["%s[%d]" % (prefix, k)] for k in range(1, 5)]
     return np.concatenate([a[0] * np.exp(1j * a[1]), a[2] * np.exp(1j * a[3])])
@@ -283,6 +327,7 @@ def check_deck(tmp):
     print("Y x 8 at 2 f, damping x 2, against Y at f: %.3g of the largest amplitude" % diff)
     assert diff < 1e-2, diff
     check_bonds_in_time(tmp)
+    check_against_linear(tmp)
 
 
 with tempfile.TemporaryDirectory() as tmp:
