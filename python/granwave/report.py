@@ -15,7 +15,7 @@ from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                  read_maps, read_speed, read_timestep, write_json, write_maps)
 from .pipeline import DRIVE_VARS, G, LINEAR_VARS, POLY_P, drive_variables, linear_variables, scenes
-from .scan import against_linear, response_grid
+from .scan import against_linear, linear_correlation, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -307,7 +307,8 @@ def drives(out, size, sc, res, maps=False):
                                    run=dict(meta["run"], name=name), dt=float(meta["dt"]))
         lin = linear_reference(out, sc, key)
         if lin is not None:
-            res["drive_" + key]["linear"] = against_linear(w["last"], lin, sc["freq"], D)
+            res["drive_" + key]["linear"] = dict(against_linear(w["last"], lin, sc["freq"], D),
+                                                 corr_early=linear_correlation(w["early"], lin))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])
@@ -549,12 +550,13 @@ def linear_rows(res, sc):
                        "two responses (compute linear/response, seconds)." % sc["size"], ""]
     rows += ["compute linear/response (inputs/in.response) of the equilibrated state each "
              "drive starts from, at the drive's frequency, acceleration and damping, against "
-             "the drive's last window; a bond opens where its oscillation (the drive's first "
+             "the drive's last window (the correlation also against the early one, which ends "
+             "at half the drive); a bond opens where its oscillation (the drive's first "
              "harmonic) reaches its static overlap.", "",
              "| | mono | poly |", "|---|---|---|"]
     for label, fmt in (
-            ("complex correlation of the x maps (interior; 1: the same map)",
-             lambda d: _f(d["corr"], 4)),
+            ("complex correlation of the x maps (interior; 1: the same map): last window "
+             "/ early window", lambda d: "%s / %s" % (_f(d["corr"], 4), _f(d["corr_early"], 4))),
             ("x peaks (Sec. IV's measure): drive / linear response",
              lambda d: "%d / %d" % (d["peaks_drive"], d["peaks_linear"])),
             ("touching bonds that open every cycle: drive / linear prediction",

@@ -130,6 +130,17 @@ def bond_swings(g, freq, D):
     return out
 
 
+def linear_correlation(g, lin):
+    """The complex correlation of a drive window's x map g with the linear
+    response lin over the interior (1: the same map up to one complex
+    factor); a BadInput if the two grids hold other beads."""
+    if g["id"].shape != lin["id"].shape or (g["id"] != lin["id"]).any():
+        raise io.BadInput("the drive's window and the linear response hold other beads at the "
+                          "same lattice sites: not the drive's starting state")
+    a, b = complex_x(g), complex_x(lin)
+    return float(abs(np.vdot(b, a)) / (np.linalg.norm(a) * np.linalg.norm(b)))
+
+
 def against_linear(g, lin, freq, D):
     """A drive's lock-in window g (on the lattice of the drive's start)
     against the linear response lin of its starting state (response_grid
@@ -141,10 +152,7 @@ def against_linear(g, lin, freq, D):
     predicts at the drive's wall amplitude, and the median of a bond's
     swing in the drive over its predicted swing; a BadInput if the two
     grids hold other beads."""
-    if g["id"].shape != lin["id"].shape or (g["id"] != lin["id"]).any():
-        raise io.BadInput("the drive's window and the linear response hold other beads at the "
-                          "same lattice sites: not the drive's starting state")
-    a, b = complex_x(g), complex_x(lin)
+    corr = linear_correlation(g, lin)
     bd, bl = bond_swings(g, freq, D), bond_swings(lin, freq, D)
     if bd["id1"].shape != bl["id1"].shape or (bd["id1"] != bl["id1"]).any() or \
             (bd["id2"] != bl["id2"]).any():
@@ -152,8 +160,7 @@ def against_linear(g, lin, freq, D):
                           "not the drive's starting state")
     touching = bd["overlap"] > 0
     wall, wall_lin = (float(np.median(m["ax_amp"][:, 0])) for m in (g, lin))
-    return dict(corr=float(abs(np.vdot(b, a)) / (np.linalg.norm(a) * np.linalg.norm(b))),
-                peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
+    return dict(corr=corr, peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
                 peaks_linear=drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D)["n_peaks"],
                 open_drive=float(np.mean(bd["swing"][touching] >= bd["overlap"][touching])),
                 open_linear=float(np.mean(bl["at"][touching] < wall)),

@@ -276,7 +276,8 @@ def check_drive_settings(out, scratch):
     # the linear reference was made at the drives' settings: one made at others is refused
     for key in ("mono", "poly"):
         lin = got["drive_" + key]["linear"]
-        assert 0 < lin["corr"] <= 1 + 1e-12 and lin["touching"] > 100, lin
+        assert 0 < min(lin["corr"], lin["corr_early"]) <= max(lin["corr"], lin["corr_early"]) <= \
+            1 + 1e-12 and lin["touching"] > 100, lin
         log = open(os.path.join(other, "logs", "linear_%s_16x8_g9.81.log" % key)).read()
         assert re.search(r"^fix +drive left wall/drive x sine 2\.48\d*e-05 100$", log, re.M) and \
             re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M), "settings not passed"
