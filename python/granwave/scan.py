@@ -347,6 +347,13 @@ def modes_table(results):
     return out
 
 
+def _frequency_axis(ax, freqs):
+    """Log frequencies over a decade or more; a narrower band (a scan near a
+    mode) on a linear axis, whose log ticks would crowd into each other."""
+    ax.set_xscale("log" if max(freqs) >= 10 * min(freqs) else "linear")
+    ax.set_xlabel("f (Hz)")
+
+
 def figures(results, outdir):
     import matplotlib
     matplotlib.use("Agg")
@@ -360,7 +367,7 @@ def figures(results, outdir):
                       [r["measures"]["detectors"][name]["amplitude"] for r in rs],
                       ".-", label="damping x %g" % d)
         ax.set_title("detector %s" % name, fontsize=9)
-        ax.set_xlabel("f (Hz)")
+        _frequency_axis(ax, [r["freq"] for r in results])
     axes[0][0].set_ylabel("|a_x| (m/s^2)")
     axes[0][0].legend(fontsize=7)
     fig.savefig(os.path.join(outdir, "scan_detectors.png"), dpi=110, bbox_inches="tight")
@@ -380,7 +387,7 @@ def figures(results, outdir):
                        [r["modes"]["density"] for r in withmodes], "k.-")
         axes[2].set_ylabel("modal density (modes per Hz)")
     for ax in axes:
-        ax.set_xlabel("f (Hz)")
+        _frequency_axis(ax, [r["freq"] for r in results])
     axes[0].legend(fontsize=7, title="damping")
     fig.savefig(os.path.join(outdir, "scan_localisation.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
