@@ -302,6 +302,12 @@ def rule_peaks_change(now, persistence):
 
 # --- standing wave, velocity and phase ----------------------------------------
 
+def complex_correlation(a, b):
+    """|<a, b>| / (|a| |b|) of two complex maps: 1 for the same map up to one
+    complex factor."""
+    return float(abs(np.vdot(a, b)) / (np.linalg.norm(a) * np.linalg.norm(b)))
+
+
 def map_similarity(g1, g2, comp="ax"):
     """Between two windows' grids: Pearson correlation of the log amplitudes
     and the mean cos of the phase difference (1: the same phase map)."""

@@ -12,7 +12,8 @@ that the analyses share.
   write_maps(path, windows, meta) / read_maps(path)
                      a drive's window maps as compressed float32 (doc/figures/full/maps)
   lattice(x, y, nx)  atom indices as idx[row, column] (row 0 lowest, columns by x)
-  write_json(path, res)  a tool's results as strict JSON (a missing measure: null)
+  write_json(path, res)  the results of tools/paper, scan, packings as strict JSON
+                     (a missing measure: null)
   BadInput           what the readers raise for a file that is not what they expect
 """
 import functools
@@ -258,27 +259,28 @@ def lattice(x, y, nx):
     return idx
 
 
-def plain(o):
+def _plain(o):
     """A results tree as plain JSON values: without the lines' point sets (line_fit's
     "points"), which are the maps' business, not the results'; numpy arrays
     and scalars as lists and numbers; a number that is not finite (a measure
     that has none: nan; the decay length of a profile that does not decay:
     inf) as null, which strict JSON readers take."""
     if isinstance(o, dict):
-        return {k: plain(v) for k, v in o.items() if k != "points"}
+        return {k: _plain(v) for k, v in o.items() if k != "points"}
     if isinstance(o, (list, tuple)):
-        return [plain(v) for v in o]
+        return [_plain(v) for v in o]
     if hasattr(o, "tolist"):
-        return plain(o.tolist())
+        return _plain(o.tolist())
     if isinstance(o, float) and not math.isfinite(o):
         return None
     return o
 
 
 def write_json(path, res):
-    """res as strict JSON (plain): the one writer of the tools' results files."""
+    """res as strict JSON (_plain): the results files of tools/paper,
+    tools/scan and tools/packings."""
     with open(path, "w") as f:
-        json.dump(plain(res), f, indent=1, allow_nan=False)
+        json.dump(_plain(res), f, indent=1, allow_nan=False)
 
 
 if __name__ == "__main__":

@@ -22,8 +22,8 @@ import sys
 
 import numpy as np
 
-from . import io as granwave_io 
-from . import cli 
+from . import cli, drive
+from . import io as granwave_io
 
 # in.linear's columns of the linear response at step 0 (LINEAR % 1 ... % 4)
 LINEAR = "f_lin0[%d]"
@@ -37,9 +37,7 @@ def compare(columns):
         ok = amp_lin > 0
         t = columns["f_lock[%d]" % k][ok] * np.exp(1j * columns["f_lock[%d]" % (k + 1)][ok])
         lin = amp_lin[ok] * np.exp(1j * columns[LINEAR % (k + 1)][ok])
-        inner = np.vdot(lin, t)
-        corr = abs(inner) / np.sqrt(np.vdot(lin, lin).real * np.vdot(t, t).real)
-        out[comp] = (float(corr), float(np.angle(inner)),
+        out[comp] = (drive.complex_correlation(lin, t), float(np.angle(np.vdot(lin, t))),
                      float(np.max(np.abs(t - lin)) / np.max(np.abs(lin))), int(ok.sum()))
     return out
 

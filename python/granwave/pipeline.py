@@ -1,5 +1,7 @@
 """The runs behind the paper's figures: packings, equilibrations, pulses and
-drives of inputs/, as a task graph run with build/lmp_granwave.
+drives of inputs/, and each drive's linear reference (inputs/in.response
+on the drive's starting state at its frequency, acceleration and damping),
+as a task graph run with build/lmp_granwave.
 
 Every run is recorded in OUT/made.json with what it was made from (the
 binary's, its decks' and its inputs' hashes, its variables): an output is
@@ -92,9 +94,13 @@ LINEAR_VARS = ("freq", "accel", "gamma_n", "gamma_s")
 
 
 def linear_variables(drive=None):
-    """in.response's -var settings of the drives' linear reference: drive's
-    (as drive_variables') of LINEAR_VARS; the decks' values otherwise."""
-    return {k: v for k, v in dict(drive or {}).items() if k in LINEAR_VARS}
+    """in.response's -var settings of the drives' linear reference: the
+    drives' frequency and acceleration (drive's, as drive_variables', or
+    in.drive's) and drive's damping where it sets one (in.params' otherwise,
+    as for the drives)."""
+    drive = dict(drive or {})
+    return dict({k: v for k, v in drive.items() if k in LINEAR_VARS},
+                **{k: drive.get(k, repr(DRIVE[k])) for k in ("freq", "accel")})
 
 
 def packing_name(disperse, nx, ny, g):

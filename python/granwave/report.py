@@ -175,36 +175,46 @@ def drive_data(out, sc, key):
     if "made_from" in made:
         # the report's drive settings are those the drive ran with, and a
         # drive that did not finish may have left another run's window dumps
-        if made.get("state") != "done":
-            raise BadInput("%s: its last run did not finish (made.json: %s); tools/paper with "
-                           "its settings continues it" % (name, made.get("state")))
-        ran, asked = made["made_from"]["variables"], drive_variables(sc["size"], sc["drive"])
-        for k in DRIVE_VARS:
-            want, got = asked.get(k), ran.get(k)
-            if (want is None) != (got is None) or (got is not None and float(got) != float(want)):
-                raise BadInput("%s ran with %s %s, not the %s %s asked for (%s)" % (
-                    name, k, got or "of in.drive", k, want or "of in.drive",
-                    "without --drive %s" % k if got is None else "--drive %s=%s" % (k, got)))
+        check_settings(name, made, drive_variables(sc["size"], sc["drive"]), DRIVE_VARS,
+                       "in.drive")
     return windows, course, bonds, meta
+
+
+def check_settings(name, made, asked, keys, deck):
+    """A BadInput unless the run NAME (its made.json record) finished and ran
+    with ASKED's settings of KEYS ({key: value as text}; a key set in both
+    or in neither, equal as numbers), DECK's defaults otherwise."""
+    if made.get("state") != "done":
+        raise BadInput("%s: its last run did not finish (made.json: %s); tools/paper with "
+                       "its settings continues it" % (name, made.get("state")))
+    ran = made["made_from"]["variables"]
+    for k in keys:
+        want, got = asked.get(k), ran.get(k)
+        if (want is None) != (got is None) or (got is not None and float(got) != float(want)):
+            raise BadInput("%s ran with %s %s, not the %s %s asked for (%s)" % (
+                name, k, got or "of " + deck, k, want or "of " + deck,
+                "without --drive %s" % k if got is None else "--drive %s=%s" % (k, got)))
 
 
 def linear_reference(out, sc, key):
     """The linear response of a drive's starting state (pipeline's linear
     task: in.response at the drive's settings) on the lattice grid, or None
-    where out has none; a BadInput if it was made with other settings than
-    the drive's or did not finish."""
+    where out has none; a BadInput if it has no record, was made with other
+    settings than the drive's, did not finish, or started from another
+    state than the drive's record did."""
     name = sc["linear_" + key]
     path = os.path.join(out, name + ".dump")
     if not os.path.exists(path):
         return None
-    made = json.load(open(os.path.join(out, "made.json"))).get(name, {})
-    ran = made.get("made_from", {}).get("variables", {})
-    asked = linear_variables(sc["drive"])
-    if made.get("state") != "done" or any(
-            (k in ran) != (k in asked) or (k in ran and float(ran[k]) != float(asked[k]))
-            for k in LINEAR_VARS):
-        raise BadInput("%s: not made with the drives' settings, or it did not finish "
-                       "(made.json); tools/paper with the drives' settings remakes it" % path)
+    made = json.load(open(os.path.join(out, "made.json")))
+    if "made_from" not in made.get(name, {}):
+        raise BadInput("%s: no record in %s; tools/paper %s --out %s remakes it" % (
+            path, os.path.join(out, "made.json"), sc["size"], out))
+    check_settings(name, made[name], linear_variables(sc["drive"]), LINEAR_VARS, "in.response")
+    drive_rec = made.get(sc["drive_" + key], {}).get("made_from")
+    if drive_rec and drive_rec["deps"] != made[name]["made_from"]["deps"]:
+        raise BadInput("%s started from another state than %s (made.json); tools/paper %s "
+                       "--out %s remakes it" % (name, sc["drive_" + key], sc["size"], out))
     return response_grid(path, D)
 
 
@@ -308,7 +318,7 @@ def drives(out, size, sc, res, maps=False):
         lin = linear_reference(out, sc, key)
         if lin is not None:
             res["drive_" + key]["linear"] = dict(against_linear(w["last"], lin, sc["freq"], D),
-                                                 corr_early=linear_correlation(w["early"], lin))
+                                                 corr_early=linear_correlation(w["early"], lin, D))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])

@@ -21,7 +21,9 @@ with the time left.
 Per map also where the linear response stops being the drive's
 (bond_swings): the fraction of the touching bonds that the response's
 oscillation of their overlap opens once a cycle at the decks' 0.5 g, and
-the drive (in g) at which 1 % and 10 % of them open.
+the drive (in g) at which 1 % and 10 % of them open. against_linear
+measures a drive's lock-in window against the linear response of its
+starting state so (tools/paper's report: its drives' linear references).
 
 --modes N adds the modal density: with the first damping's maps, the N
 normal modes nearest each frequency (compute linear/modes, the same frozen
@@ -130,15 +132,21 @@ def bond_swings(g, freq, D):
     return out
 
 
-def linear_correlation(g, lin):
+def linear_correlation(g, lin, D):
     """The complex correlation of a drive window's x map g with the linear
     response lin over the interior (1: the same map up to one complex
-    factor); a BadInput if the two grids hold other beads."""
-    if g["id"].shape != lin["id"].shape or (g["id"] != lin["id"]).any():
-        raise io.BadInput("the drive's window and the linear response hold other beads at the "
-                          "same lattice sites: not the drive's starting state")
-    a, b = complex_x(g), complex_x(lin)
-    return float(abs(np.vdot(b, a)) / (np.linalg.norm(a) * np.linalg.norm(b)))
+    factor); a BadInput unless both grids hold the same beads where the
+    drive started: the same IDs and diameters (to 1e-6) at the same
+    positions (to 1e-3 D; the packings of one size share their IDs, so the
+    IDs alone do not tell another packing or state)."""
+    same = g["id"].shape == lin["id"].shape and (g["id"] == lin["id"]).all() and \
+        np.allclose(g["diameter"], lin["diameter"], rtol=1e-6, atol=0) and \
+        max(np.abs(g["x"] - lin["x"]).max(), np.abs(g["y"] - lin["y"]).max()) < 1e-3 * D
+    if not same:
+        raise io.BadInput("the drive's window and the linear response hold other beads, "
+                          "diameters or positions at the same lattice sites: not the drive's "
+                          "starting state")
+    return drive.complex_correlation(complex_x(lin), complex_x(g))
 
 
 def against_linear(g, lin, freq, D):
@@ -146,23 +154,22 @@ def against_linear(g, lin, freq, D):
     against the linear response lin of its starting state (response_grid
     of the same beads): the complex correlation of the x maps over the
     interior (1: the same map up to one complex factor), the x peaks of
-    both (Sec. IV's measure), and of the touching bonds (overlap > 0 at the
-    drive's start) the fraction that the drive's first harmonic swings
-    beyond their static overlap against the fraction the linear response
-    predicts at the drive's wall amplitude, and the median of a bond's
-    swing in the drive over its predicted swing; a BadInput if the two
-    grids hold other beads."""
-    corr = linear_correlation(g, lin)
+    both (Sec. IV's measure), and of the touching bonds the fraction that
+    the drive's first harmonic swings beyond their static overlap against
+    the fraction the linear response predicts at the drive's wall
+    amplitude, and the median of a bond's swing in the drive over its
+    predicted swing. The static overlaps are the linear response's (its
+    dump has the positions to 12 digits, the drive's windows to 9 or, from
+    map files, float32); a BadInput unless the grids hold the same beads
+    (linear_correlation)."""
+    corr = linear_correlation(g, lin, D)
     bd, bl = bond_swings(g, freq, D), bond_swings(lin, freq, D)
-    if bd["id1"].shape != bl["id1"].shape or (bd["id1"] != bl["id1"]).any() or \
-            (bd["id2"] != bl["id2"]).any():
-        raise io.BadInput("the drive's window and the linear response have other lattice bonds: "
-                          "not the drive's starting state")
-    touching = bd["overlap"] > 0
+    overlap = bl["overlap"]
+    touching = overlap > 0
     wall, wall_lin = (float(np.median(m["ax_amp"][:, 0])) for m in (g, lin))
     return dict(corr=corr, peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
                 peaks_linear=drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D)["n_peaks"],
-                open_drive=float(np.mean(bd["swing"][touching] >= bd["overlap"][touching])),
+                open_drive=float(np.mean(bd["swing"][touching] >= overlap[touching])),
                 open_linear=float(np.mean(bl["at"][touching] < wall)),
                 swing_ratio=float(np.median(bd["swing"][touching] /
                                             (bl["swing"][touching] * wall / wall_lin))),
@@ -228,10 +235,9 @@ def rearranged(g, h):
     if a.shape != b.shape:
         raise io.BadInput("the maps compared have %s and %s interior beads: not the same "
                           "lattice" % (a.shape, b.shape))
-    corr = abs(np.vdot(a, b)) / (np.linalg.norm(a) * np.linalg.norm(b))
     ok = (np.abs(a) > 0) & (np.abs(b) > 0)
     change = np.median(np.abs(np.log(np.abs(b[ok]) / np.abs(a[ok]))))
-    return dict(correlation=float(corr), median_log_change=float(change))
+    return dict(correlation=drive.complex_correlation(a, b), median_log_change=float(change))
 
 
 def detector_correlation(ours, theirs):

@@ -275,22 +275,29 @@ def check_drive_settings(out, scratch):
             proc.stdout + proc.stderr
     # the linear reference was made at the drives' settings: one made at others is refused
     for key in ("mono", "poly"):
-        lin = got["drive_" + key]["linear"]
-        assert 0 < min(lin["corr"], lin["corr_early"]) <= max(lin["corr"], lin["corr_early"]) <= \
-            1 + 1e-12 and lin["touching"] > 100, lin
+        assert set(got["drive_" + key]["linear"]) >= {"corr", "corr_early", "open_drive",
+                                                      "open_linear", "swing_ratio"}
         log = open(os.path.join(other, "logs", "linear_%s_16x8_g9.81.log" % key)).read()
-        assert re.search(r"^fix +drive left wall/drive x sine 2\.48\d*e-05 100$", log, re.M) and \
-            re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M), "settings not passed"
+        wall = re.search(r"^fix +drive left wall/drive x sine 2\.48\d*e-05 100(\.0)?$", log, re.M)
+        damping = re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M)
+        assert wall and damping, "settings not passed"
     assert "### The drives against the linear response of their starting states" in report
     made = json.load(open(os.path.join(other, "made.json")))
-    kept = made["linear_mono_16x8_g9.81"]["made_from"]["variables"]
-    made["linear_mono_16x8_g9.81"]["made_from"]["variables"] = dict(kept, accel="4.905")
-    json.dump(made, open(os.path.join(other, "made.json"), "w"))
-    proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + cmd[7:],
-                          capture_output=True, text=True)
-    assert proc.returncode == 1 and "linear_mono_16x8_g9.81.dump: not made with the drives' " \
-        "settings" in proc.stderr, proc.stderr
-    made["linear_mono_16x8_g9.81"]["made_from"]["variables"] = kept
+    record = made["linear_mono_16x8_g9.81"]["made_from"]
+    kept = dict(record)
+    gamma_off = {k: v for k, v in kept["variables"].items() if k != "gamma_n"}
+    for key, value, pattern in (
+            ("variables", dict(kept["variables"], accel="4.905"),
+             "linear_mono_16x8_g9.81 ran with accel 4.905, not the accel 9.81 asked for"),
+            ("variables", gamma_off, "ran with gamma_n of in.response, not the gamma_n 100"),
+            ("deps", {"mono_16x8_g9.81": "0"}, "started from another state than "
+             "drive_mono_16x8_g9.81")):
+        record[key] = value
+        json.dump(made, open(os.path.join(other, "made.json"), "w"))
+        proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + cmd[7:],
+                              capture_output=True, text=True)
+        assert proc.returncode == 1 and pattern in proc.stderr, (pattern, proc.stderr)
+        record.update(kept)
     json.dump(made, open(os.path.join(other, "made.json"), "w"))
     # a drive whose last run did not finish may have left another run's dumps
     made = json.load(open(os.path.join(other, "made.json")))
@@ -350,9 +357,12 @@ def check_dry_run(out, scratch):
         assert lines[0].startswith("%d runs to do" % len(todo)) and \
             [w.strip() for w in lines[1:]] == todo, proc.stdout
     assert open(os.path.join(out, "made.json")).read() == made and not os.path.exists(new)
-    proc = subprocess.run(paper + ["--out", new, "--bogus"], capture_output=True, text=True)
-    assert proc.returncode == 2 and "unrecognized arguments: --bogus" in proc.stderr, proc.stderr
-    print("--dry-run: 0, 4 and %d runs listed, nothing made; a bad argument refused" % len(todo))
+    for bad, pattern in ((["--bogus"], "unrecognized arguments: --bogus"),
+                         (["--matrix", out], "--report-only and --matrix make none")):
+        proc = subprocess.run(paper + ["--out", new] + bad, capture_output=True, text=True)
+        assert proc.returncode == 2 and pattern in proc.stderr, proc.stderr
+    print("--dry-run: 0, 4 and %d runs listed, nothing made; a bad argument and --matrix "
+          "refused" % len(todo))
 
 
 def _nan_in(lines, column):

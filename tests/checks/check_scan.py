@@ -207,25 +207,30 @@ def check_bonds_in_time(tmp):
 def check_against_linear(tmp):
     """scan.against_linear, a drive's window against the linear response of
     its starting state: a response map against itself is the same map with
-    the same bonds; against a map of other beads it is refused. In time
+    the same bonds; against a map of other diameters or positions (another
+    packing or state of the same IDs) it is refused. In time
     (inputs/in.drive from the static 16 x 8 state, 125 Hz, 0.4 s, windows
     of 5 cycles, the report's grids): at 1e-5 g the drive is the linear
     response (correlation 1 to 1e-6, a bond's swing as predicted to 2e-3,
     none opens); at the decks' 0.5 g it is not (correlation below
     0.99, more than 10 % of the touching bonds open)."""
-    F = 125                 # whole steps a cycle: the windows end on in.drive's samples
+    # in.drive's windows end on its samples (every 10 steps): 150 Hz's do not
+    F = 125
     dc.run(os.path.join(inputs, "in.response"), tmp, 1, inputs=inputs, freq=F, accel=9.81e-5,
            out="alresp.dump", **{"in": "static.restart"})
     lin = scan.response_grid(os.path.join(tmp, "alresp.dump"), D)
     same = scan.against_linear(lin, lin, F, D)
     assert abs(same["corr"] - 1) < 1e-12 and same["swing_ratio"] == 1, same
     assert same["open_drive"] == same["open_linear"] and same["peaks_drive"] == same["peaks_linear"]
-    other = dict(lin, id=lin["id"][:, ::-1])
-    try:
-        scan.against_linear(other, lin, F, D)
-        raise AssertionError("a map of other beads was compared")
-    except io.BadInput as e:
-        assert "other beads" in str(e), e
+    # the packings of a size share their IDs: another packing (other
+    # diameters) or another state (positions moved by 0.01 D) is refused
+    for what, other in (("diameters", dict(lin, diameter=lin["diameter"] * 1.01)),
+                        ("positions", dict(lin, y=lin["y"] + 0.01 * D))):
+        try:
+            scan.against_linear(other, lin, F, D)
+            raise AssertionError("a map of other %s was compared" % what)
+        except io.BadInput as e:
+            assert "not the drive's starting state" in str(e), e
     dt = io.inputs_params("in.drive")["dt"]
     for accel in (9.81e-5, 4.905):
         out = "aldrive%g" % accel
