@@ -15,7 +15,7 @@ from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                  read_maps, read_speed, read_timestep, write_json, write_maps)
 from .pipeline import DRIVE_VARS, G, LINEAR_VARS, POLY_P, drive_variables, linear_variables, scenes
-from .scan import against_linear, linear_correlation, response_grid
+from .scan import against_linear, linear_correlation, opening_near_peaks, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -317,8 +317,10 @@ def drives(out, size, sc, res, maps=False):
                                    run=dict(meta["run"], name=name), dt=float(meta["dt"]))
         lin = linear_reference(out, sc, key)
         if lin is not None:
-            res["drive_" + key]["linear"] = dict(against_linear(w["last"], lin, sc["freq"], D),
-                                                 corr_early=linear_correlation(w["early"], lin, D))
+            res["drive_" + key]["linear"] = dict(
+                against_linear(w["last"], lin, sc["freq"], D),
+                corr_early=linear_correlation(w["early"], lin, D),
+                near_peaks=opening_near_peaks(lin, sc["accel"], sc["freq"], D))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])
@@ -573,9 +575,19 @@ def linear_rows(res, sc):
              lambda d: "%s / %s of %d" % (_f(d["open_drive"], 3), _f(d["open_linear"], 3),
                                           d["touching"])),
             ("a bond's swing in the drive over the linear prediction (median)",
-             lambda d: _f(d["swing_ratio"], 3))):
+             lambda d: _f(d["swing_ratio"], 3)),
+            ("the bonds the linear response opens: median distance to its nearest x peak, "
+             "theirs / all touching bonds' (share within 5 D)", _near_text)):
         rows.append("| %s | %s | %s |" % (label, fmt(lm), fmt(lp)))
     return rows + [""]
+
+
+def _near_text(d):
+    n = d["near_peaks"]
+    if not n["peaks"] or not n["opening"]:
+        return "no linear peaks" if not n["peaks"] else "none open"
+    return "%s / %s D (%s / %s)" % (_f(n["median_open"], 3), _f(n["median_all"], 3),
+                                    _f(n["near_open"], 2), _f(n["near_all"], 2))
 
 
 def not_passed_text(rows):

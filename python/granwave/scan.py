@@ -176,6 +176,35 @@ def against_linear(g, lin, freq, D):
                 touching=int(touching.sum()))
 
 
+def opening_near_peaks(lin, accel, freq, D, near=5):
+    """Where the bonds that the linear response lin opens at the wall
+    acceleration accel lie against its x peaks (Sec. IV's measure): the
+    number of such touching bonds, the median distance (in D) of their
+    first bead from the nearest peak and the fraction within near D of one,
+    beside the same for all touching bonds (nan without peaks or opening
+    bonds): opening bonds gathered at the peaks mean the drive's
+    nonlinearity strikes the localised features first."""
+    b = bond_swings(lin, freq, D)
+    touching = b["overlap"] > 0
+    opens = touching & (b["at"] < accel)
+    centres = [(q["row"], q["column"]) for q in drive.peaks(lin["ax_amp"], lin["x"], lin["y"],
+                                                            D)["peaks"]]
+    out = dict(opening=int(opens.sum()), peaks=len(centres))
+    if not centres or not opens.any():
+        return dict(out, median_open=float("nan"), median_all=float("nan"),
+                    near_open=float("nan"), near_all=float("nan"))
+    where = {int(i): k for k, i in enumerate(lin["id"].ravel())}
+    first = np.array([where[int(i)] for i in b["id1"]])
+    px = np.array([lin["x"][rc] for rc in centres])
+    py = np.array([lin["y"][rc] for rc in centres])
+    dist = np.min(np.hypot(lin["x"].ravel()[first][:, None] - px,
+                           lin["y"].ravel()[first][:, None] - py), axis=1) / D
+    return dict(out, median_open=float(np.median(dist[opens])),
+                median_all=float(np.median(dist[touching])),
+                near_open=float(np.mean(dist[opens] < near)),
+                near_all=float(np.mean(dist[touching] < near)))
+
+
 def bond_changes(g, freq, D):
     """Where the linear response stops being the drive's (bond_swings): the
     wall accelerations (m/s^2) of the first change of any bond and at which

@@ -9,7 +9,8 @@ frequency grid at its edges; the rearrangement measures (a map against
 itself, against itself scaled by 2, against the same with its spots moved);
 where the response opens bonds (bond_swings, bond_changes: a rigid
 translation opens none, a uniform strain the horizontal bonds at the
-planted threshold and the inclined ones at 4 x, gaps close there).
+planted threshold and the inclined ones at 4 x, gaps close there; the
+first bonds to open lie at the planted spots, opening_near_peaks).
 Then on a static 16 x 8 packing: inputs/in.response equals compute
 linear/response of the same state by another deck
 (tests/decks/linear_state.lmp) to the dump's digits, serial and np 2;
@@ -79,6 +80,24 @@ def check_planted(tmp):
     assert results["smooth"]["n_peaks"] == 0 and not results["smooth"]["localised"]
     assert results["spots"]["n_peaks"] == 4 and results["spots"]["localised"]
     assert results["spots"]["residual_ipr"] > results["smooth"]["residual_ipr"]
+
+    # where the first bonds to open lie (the beads overlapping by 1e-4 D): at
+    # the four spots when there are any (the 30 first within 5 D of one,
+    # against 38 % of all touching bonds); nowhere to measure without peaks
+    for name, amp in (("smooth", smooth), ("spots", spots)):
+        path = os.path.join(tmp, name + "_touching.dump")
+        planted_dump(path, amp, D * (1 + 1e-4))
+        g = scan.response_grid(path, D)
+        b = scan.bond_swings(g, 150.0, D)
+        first = np.sort(b["at"][b["overlap"] > 0])[29]
+        near = scan.opening_near_peaks(g, first * (1 + 1e-9), 150.0, D)
+        print("planted %s: bonds opening first against the peaks: %s" % (name, near))
+        assert near["opening"] == 30
+        if name == "smooth":
+            assert near["peaks"] == 0 and np.isnan(near["median_open"])
+        else:
+            assert near["peaks"] == 4 and near["near_open"] == 1 and near["median_open"] < 1.5
+            assert near["near_all"] < 0.5 and near["median_all"] > 4
 
     # rearrangement measures on the same grids
     g = scan.response_grid(os.path.join(tmp, "smooth.dump"), D)
