@@ -15,7 +15,7 @@ from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                  read_maps, read_speed, read_timestep, write_json, write_maps)
 from .pipeline import DRIVE_VARS, G, LINEAR_VARS, POLY_P, drive_variables, linear_variables, scenes
-from .scan import against_linear, linear_correlation, opening_near_peaks, response_grid
+from .scan import against_linear, linear_correlation, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -318,9 +318,8 @@ def drives(out, size, sc, res, maps=False):
         lin = linear_reference(out, sc, key)
         if lin is not None:
             res["drive_" + key]["linear"] = dict(
-                against_linear(w["last"], lin, sc["freq"], D),
-                corr_early=linear_correlation(w["early"], lin, D),
-                near_peaks=opening_near_peaks(lin, sc["accel"], sc["freq"], D))
+                against_linear(w["last"], lin, sc["freq"], D, sc["accel"]),
+                corr_early=linear_correlation(w["early"], lin, D))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])

@@ -149,7 +149,7 @@ def linear_correlation(g, lin, D):
     return drive.complex_correlation(complex_x(lin), complex_x(g))
 
 
-def against_linear(g, lin, freq, D):
+def against_linear(g, lin, freq, D, accel=None):
     """A drive's lock-in window g (on the lattice of the drive's start)
     against the linear response lin of its starting state (response_grid
     of the same beads): the complex correlation of the x maps over the
@@ -161,19 +161,25 @@ def against_linear(g, lin, freq, D):
     predicted swing. The static overlaps are the linear response's (its
     dump has the positions to 12 digits, the drive's windows to 9 or, from
     map files, float32); a BadInput unless the grids hold the same beads
-    (linear_correlation)."""
+    (linear_correlation). Given the imposed wall acceleration accel, also
+    near_peaks: opening_near_peaks of lin at accel, from the same bonds and
+    peaks."""
     corr = linear_correlation(g, lin, D)
     bd, bl = bond_swings(g, freq, D), bond_swings(lin, freq, D)
+    peaks_lin = drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D)
     overlap = bl["overlap"]
     touching = overlap > 0
     wall, wall_lin = (float(np.median(m["ax_amp"][:, 0])) for m in (g, lin))
-    return dict(corr=corr, peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
-                peaks_linear=drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D)["n_peaks"],
-                open_drive=float(np.mean(bd["swing"][touching] >= overlap[touching])),
-                open_linear=float(np.mean(bl["at"][touching] < wall)),
-                swing_ratio=float(np.median(bd["swing"][touching] /
-                                            (bl["swing"][touching] * wall / wall_lin))),
-                touching=int(touching.sum()))
+    out = dict(corr=corr, peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
+               peaks_linear=peaks_lin["n_peaks"],
+               open_drive=float(np.mean(bd["swing"][touching] >= overlap[touching])),
+               open_linear=float(np.mean(bl["at"][touching] < wall)),
+               swing_ratio=float(np.median(bd["swing"][touching] /
+                                           (bl["swing"][touching] * wall / wall_lin))),
+               touching=int(touching.sum()))
+    if accel is not None:
+        out["near_peaks"] = _opening_near(lin, bl, peaks_lin, accel, D, 5)
+    return out
 
 
 def opening_near_peaks(lin, accel, freq, D, near=5):
@@ -184,11 +190,15 @@ def opening_near_peaks(lin, accel, freq, D, near=5):
     beside the same for all touching bonds (nan without peaks or opening
     bonds): opening bonds gathered at the peaks mean the drive's
     nonlinearity strikes the localised features first."""
-    b = bond_swings(lin, freq, D)
+    return _opening_near(lin, bond_swings(lin, freq, D),
+                         drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D), accel, D, near)
+
+
+def _opening_near(lin, b, p, accel, D, near):
+    """opening_near_peaks from lin's bond_swings b and x peaks p."""
     touching = b["overlap"] > 0
     opens = touching & (b["at"] < accel)
-    centres = [(q["row"], q["column"]) for q in drive.peaks(lin["ax_amp"], lin["x"], lin["y"],
-                                                            D)["peaks"]]
+    centres = [(q["row"], q["column"]) for q in p["peaks"]]
     out = dict(opening=int(opens.sum()), peaks=len(centres))
     if not centres or not opens.any():
         return dict(out, median_open=float("nan"), median_all=float("nan"),

@@ -92,6 +92,9 @@ def check_planted(tmp):
         first = np.sort(b["at"][b["overlap"] > 0])[29]
         near = scan.opening_near_peaks(g, first * (1 + 1e-9), 150.0, D)
         print("planted %s: bonds opening first against the peaks: %s" % (name, near))
+        # the report's way, from against_linear's own bonds and peaks
+        assert repr(scan.against_linear(g, g, 150.0, D, first * (1 + 1e-9))["near_peaks"]) == \
+            repr(near)
         assert near["opening"] == 30
         if name == "smooth":
             assert near["peaks"] == 0 and np.isnan(near["median_open"])

@@ -40,11 +40,11 @@ for name, accel in (("drive_poly_d0.01", 4.905), ("disc/drive_poly_1e-3g", 0.009
           "y: %d peaks, irregularity %.3g; decline x far/near %.3g" % (
               s["amplitude_corr"], s["phase_cos"], dr.rule_standing(s)[0], py["n_peaks"],
               py["irregularity"], dr.decline(grids["last"]["ax_amp"])["far_near"]))
-    a = scan.against_linear(grids["last"], lin, FREQ, D)
+    a = scan.against_linear(grids["last"], lin, FREQ, D, accel)
     print("  last window against the linear response: touching bonds opening every cycle: "
           "drive %.4f, predicted %.4f of %d; a bond's swing / predicted (median) %.3f" % (
               a["open_drive"], a["open_linear"], a["touching"], a["swing_ratio"]))
-    n = scan.opening_near_peaks(lin, accel, FREQ, D)
+    n = a["near_peaks"]
     print("  the %d bonds the linear response opens at %g g: median %.3g D from a linear peak "
           "(all bonds %.3g D), %.3g within 5 D (all %.3g)" % (
               n["opening"], accel / 9.81, n["median_open"], n["median_all"], n["near_open"],
