@@ -4,7 +4,9 @@ frequency domain) at log-spaced frequencies and at scaled damping rates,
 and per response map the localisation measures of Sec. IV (granwave.drive:
 peaks of >= 2 beads above 3 x the local trend and the rule that calls a
 map localised, their share of sum a^2, the irregularity, the IPR of the
-amplitude and of its residual over the trend, the decline far/near) and the
+amplitude and of its residual over the trend, the decline far/near), the
+sharp phase shift of Sec. IV in the x phase (phase_shift: a straight
+60-degree line of phase jumps with the phase stepping across it) and the
 response at three fixed detector beads, as Liu and Nagel measured it.
 
   tools/scan STATIC [--fmin 10] [--fmax 1000] [--n 40] [--freqs LIST]
@@ -235,8 +237,27 @@ def bond_changes(g, freq, D):
                 gaps=int((b["overlap"] <= 0).sum()))
 
 
+def phase_shift(g, D):
+    """Sec. IV's sharp phase shift in a response grid's x phase
+    (drive.phase_jumps): the fraction of the pairs that jump, the longest
+    line of jumps (length in D, angle in degrees; None without one) and
+    where a shift the paper's way (drive.is_shift: a straight 60-degree line
+    of >= 1/4 of the height, the phase stepping across it) lies: "right"
+    (the paper's, drive.rule_phase_line), "left" or "none"."""
+    nr, nc = g["x"].shape
+    width, height = (nc - 1) * D, (nr - 1) * drive.ROW * D
+    j = drive.phase_jumps(g, D)
+    ln = j["line"]
+    where = "none" if not drive.is_shift(j, height) else \
+        "right" if drive.rule_phase_line(j, width, height)[0] == drive.AGREES else "left"
+    return dict(jump_fraction=j["fraction"], noisy=j["noisy"], shift=where, step=j["step"],
+                line=None if ln is None else dict(length=ln["length"] / D, angle=ln["angle"],
+                                                  spread=ln["spread"]))
+
+
 def measures(g, D):
-    """The localisation measures and the detectors of one response grid."""
+    """The localisation measures, the x phase's sharp shift and the
+    detectors of one response grid."""
     p = drive.peaks(g["ax_amp"], g["x"], g["y"], D)
     a = drive.interior(g["ax_amp"])
     residual = a / drive.local_trend(a)
@@ -244,7 +265,7 @@ def measures(g, D):
     return dict(n_peaks=p["n_peaks"], peak_share=p["share"], irregularity=p["irregularity"],
                 ipr=p["ipr"], residual_ipr=drive.ipr(residual),
                 far_near=drive.decline(g["ax_amp"])["far_near"], detectors=detectors(g),
-                localised=verdict == drive.AGREES, rule=why)
+                localised=verdict == drive.AGREES, rule=why, phase=phase_shift(g, D))
 
 
 def modal_density(path, freq):
@@ -365,17 +386,24 @@ def table(results, dscale):
     names = list(DETECTORS)
     out = ["### Damping x %g" % dscale, "",
            "| f (Hz) | peaks | peak share | irregularity | IPR | residual IPR | far/near | "
-           + " | ".join("|a_x| %s" % n for n in names) + " | localised | touching bonds "
-           "open at %g g | 1 %% open at (g) | 10 %% open at (g) |" % (pipeline.DRIVE["accel"] / pipeline.G),
-           "|---" * (11 + len(names)) + "|"]
+           + " | ".join("|a_x| %s" % n for n in names) + " | localised | x-phase jumps | "
+           "longest jump line (D, deg) | 60-deg phase shift | touching bonds open at %g g | "
+           "1 %% open at (g) | 10 %% open at (g) |" % (pipeline.DRIVE["accel"] / pipeline.G),
+           "|---" * (14 + len(names)) + "|"]
     for r in sorted((r for r in results if r["dscale"] == dscale), key=lambda r: r["freq"]):
         m, b = r["measures"], r["bonds"]
-        out.append("| %g | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s | %.3g | %.3g | %.3g |" % (
-            r["freq"], m["n_peaks"], m["peak_share"], m["irregularity"], m["ipr"],
-            m["residual_ipr"], m["far_near"],
-            " | ".join("%.3g" % m["detectors"][n]["amplitude"] for n in names),
-            "yes" if m["localised"] else "no", b["open_at_drive"], b["open_1pct"] / pipeline.G,
-            b["open_10pct"] / pipeline.G))
+        ph = m["phase"]
+        line = "noise" if ph["noisy"] else "-" if ph["line"] is None else "%.3g, %.3g" % (
+            ph["line"]["length"], ph["line"]["angle"])
+        out.append("| %g | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s | %.3g | %s | %s | "
+                   "%.3g | %.3g | %.3g |" % (
+                       r["freq"], m["n_peaks"], m["peak_share"], m["irregularity"], m["ipr"],
+                       m["residual_ipr"], m["far_near"],
+                       " | ".join("%.3g" % m["detectors"][n]["amplitude"] for n in names),
+                       "yes" if m["localised"] else "no", ph["jump_fraction"], line,
+                       {"right": "right half (the paper's)", "left": "left half",
+                        "none": "no"}[ph["shift"]], b["open_at_drive"],
+                       b["open_1pct"] / pipeline.G, b["open_10pct"] / pipeline.G))
     return out
 
 

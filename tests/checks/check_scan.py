@@ -4,7 +4,9 @@
 Planted maps on the real geometry (odd rows offset by D/2, the driven wall
 at 0.5 g, the far wall held in x): a smooth standing-wave response is not
 localised (0 peaks), the same with four planted spots of two beads at 5 x
-is (4 peaks), and the detectors read back the planted values; the
+is (4 peaks), and the detectors read back the planted values; a pi step
+of the x phase across a 60-degree line is the paper's sharp shift in the
+right half and not in the left, a travelling wave or noise has none; the
 frequency grid at its edges; the rearrangement measures (a map against
 itself, against itself scaled by 2, against the same with its spots moved);
 where the response opens bonds (bond_swings, bond_changes: a rigid
@@ -44,19 +46,50 @@ D = 1e-3
 NR, NC = 24, 40
 
 
-def planted_dump(path, amp, diameter=D):
+def planted_dump(path, amp, diameter=D, phase=None):
     """a response dump of in.response's columns for the amplitude grid AMP
-    (phase pi: in phase with the wall's displacement), beads of DIAMETER"""
+    and the x phase grid PHASE (default pi: in phase with the wall's
+    displacement), beads of DIAMETER"""
     r, c = np.mgrid[0:NR, 0:NC]
     x = (c + 0.5 * (r % 2)) * D
     y = r * io.ROW * D
+    phase = np.full(amp.shape, np.pi) if phase is None else phase
     with open(path, "w") as f:
         f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS ff ff pp\n"
                 "-1 1\n-1 1\n-1 1\nITEM: ATOMS id x y diameter c_lin[1] c_lin[2] c_lin[3] "
                 "c_lin[4]\n" % (NR * NC))
-        for k, (xi, yi, a) in enumerate(zip(x.ravel(), y.ravel(), amp.ravel())):
-            f.write("%d %.12g %.12g %.12g %.12g 3.14159265359 0 0\n" % (k + 1, xi, yi, diameter,
-                                                                         a))
+        for k, (xi, yi, a, ph) in enumerate(zip(x.ravel(), y.ravel(), amp.ravel(),
+                                                 phase.ravel())):
+            f.write("%d %.12g %.12g %.12g %.12g %.12g 0 0\n" % (k + 1, xi, yi, diameter, a, ph))
+
+
+def check_planted_phase(tmp, amp):
+    """scan.phase_shift on planted x phases over the smooth amplitude AMP: a
+    wave travelling at 30 m/s at 150 Hz (its phase turning by 1.9 degrees
+    per bead) has no shift; a pi step across a line at 60 degrees through
+    the right half is the paper's shift, the same line through the left
+    half is a shift on the wrong side; 0.3 rad of noise on the step keeps
+    it; a phase of pure noise is noise, no line looked for."""
+    r, c = np.mgrid[0:NR, 0:NC]
+    x, y = (c + 0.5 * (r % 2)) * D, r * io.ROW * D
+    rng = np.random.default_rng(5)
+    t = np.radians(60)
+
+    def step(x0):
+        return np.where((x - x0) * np.sin(t) - (y - 0.5 * y.max()) * np.cos(t) > 0, np.pi, 0.0)
+    cases = {"wave": (2 * np.pi * 150 * x / 30, "none"), "right": (step(28 * D), "right"),
+             "left": (step(11 * D), "left"),
+             "right, noisy": (step(28 * D) + rng.normal(0, 0.3, x.shape), "right"),
+             "noise": (rng.uniform(-np.pi, np.pi, x.shape), "none")}
+    for name, (phase, want) in cases.items():
+        path = os.path.join(tmp, "phase.dump")
+        planted_dump(path, amp, phase=phase)
+        ph = scan.measures(scan.response_grid(path, D), D)["phase"]
+        print("planted x phase %s: %s" % (name, ph))
+        assert ph["shift"] == want, (name, ph)
+        assert ph["noisy"] == (name == "noise"), (name, ph)
+        if want != "none":
+            assert abs(abs(ph["line"]["angle"]) - 60) < 5 and ph["step"] > 2.5, (name, ph)
 
 
 def check_planted(tmp):
@@ -121,6 +154,7 @@ def check_planted(tmp):
     assert all(abs(c + 1) < 1e-12 for c in scan.detector_correlation(amps, flipped).values())
 
     check_planted_bonds(tmp)
+    check_planted_phase(tmp, smooth)
 
     assert scan.frequencies(10, 1000, 5) == [10.0, 31.62, 100.0, 316.2, 1000.0]
     for bad in ((100, 10, 5), (10, 1000, 1), (0, 10, 5)):
