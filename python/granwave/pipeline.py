@@ -1,7 +1,8 @@
 """The runs behind the paper's figures: packings, equilibrations, pulses and
-drives of inputs/, and each drive's linear reference (inputs/in.response
-on the drive's starting state at its frequency, acceleration and damping),
-as a task graph run with build/lmp_granwave.
+drives of inputs/, and each drive's linear references (inputs/in.response
+at the drive's frequency, acceleration and damping on its starting state,
+and on the state near its end: its last restart), as a task graph run with
+build/lmp_granwave.
 
 Every run is recorded in OUT/made.json with what it was made from (the
 binary's, its decks' and its inputs' hashes, its variables): an output is
@@ -115,8 +116,10 @@ def drive_name(pack):
     return "drive_%s" % pack
 
 
-def linear_name(pack):
-    return "linear_%s" % pack
+def linear_name(pack, end=False):
+    """The linear reference of pack's drive: of its starting state, or
+    with end of the state the drive ends in."""
+    return "linear_%s%s" % ("end_" if end else "", pack)
 
 
 def gravities(size):
@@ -142,6 +145,8 @@ def scenes(size, drive=None):
         drive_poly=drive_name(packing_name("poly", s["DNX"], s["DNY"], G)),
         linear_mono=linear_name(packing_name("mono", s["DNX"], s["DNY"], G)),
         linear_poly=linear_name(packing_name("poly", s["DNX"], s["DNY"], G)),
+        linear_end_mono=linear_name(packing_name("mono", s["DNX"], s["DNY"], G), True),
+        linear_end_poly=linear_name(packing_name("poly", s["DNX"], s["DNY"], G), True),
         NX=nx, NY=ny, DNX=s["DNX"], DNY=s["DNY"],
         duration=float(drive.get("duration", s["duration"])),
         window=int(float(drive.get("window", s["window"]))),
@@ -186,11 +191,14 @@ def tasks(size, drive=None):
                          **dict(drive_variables(size, drive), out=name,
                                 **{"in": pack + ".eq"}))
         # the linear response of the drive's starting state at its frequency,
-        # acceleration and damping (compute linear/response, seconds)
-        lin = linear_name(pack)
-        out[lin] = Task(lin, "in.response", lin + ".dump", [pack], s["DNX"] * s["DNY"], 0,
-                        **dict(linear_variables(drive), out=lin + ".dump",
-                               **{"in": pack + ".eq"}))
+        # acceleration and damping (compute linear/response, seconds), and of
+        # the state near its end (its last restart, at the start of in.drive's
+        # last chunk): what the state's own change does to the response,
+        # apart from the drive's nonlinearity
+        for lin, deps, start in ((linear_name(pack), [pack], pack + ".eq"),
+                                 (linear_name(pack, True), [name], name + ".restart")):
+            out[lin] = Task(lin, "in.response", lin + ".dump", deps, s["DNX"] * s["DNY"], 0,
+                            **dict(linear_variables(drive), out=lin + ".dump", **{"in": start}))
     runs = [("mono", s["NY"], G, A) for A in AMPLITUDES]
     runs += [("poly", s["NY"], G, 0.01), ("mono", s["NY"] // 2, G, 0.01),
              ("mono", s["NY"], gravities(size)[1], 0.01)]

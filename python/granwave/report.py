@@ -15,7 +15,7 @@ from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
                  read_maps, read_speed, read_timestep, write_json, write_maps)
 from .pipeline import DRIVE_VARS, G, LINEAR_VARS, POLY_P, drive_variables, linear_variables, scenes
-from .scan import against_linear, linear_correlation, response_grid
+from .scan import against_end, against_linear, linear_correlation, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -196,13 +196,16 @@ def check_settings(name, made, asked, keys, deck):
                 "without --drive %s" % k if got is None else "--drive %s=%s" % (k, got)))
 
 
-def linear_reference(out, sc, key):
+def linear_reference(out, sc, key, start=None):
     """The linear response of a drive's starting state (pipeline's linear
-    task: in.response at the drive's settings) on the lattice grid, or None
-    where out has none; a BadInput if it has no record, was made with other
-    settings than the drive's, did not finish, or started from another
-    state than the drive's record did."""
-    name = sc["linear_" + key]
+    task: in.response at the drive's settings) on the lattice grid, or,
+    given that one as start, of the state near its end (its last restart,
+    the last chunk's start) on start's grid; None where out has none; a
+    BadInput if it has no record, was made with other settings than the
+    drive's, did not finish, or started from another state than the
+    drive's record did (near the end: of another run of the drive)."""
+    end = start is not None
+    name = sc[("linear_end_" if end else "linear_") + key]
     path = os.path.join(out, name + ".dump")
     if not os.path.exists(path):
         return None
@@ -211,11 +214,17 @@ def linear_reference(out, sc, key):
         raise BadInput("%s: no record in %s; tools/paper %s --out %s remakes it" % (
             path, os.path.join(out, "made.json"), sc["size"], out))
     check_settings(name, made[name], linear_variables(sc["drive"]), LINEAR_VARS, "in.response")
-    drive_rec = made.get(sc["drive_" + key], {}).get("made_from")
-    if drive_rec and drive_rec["deps"] != made[name]["made_from"]["deps"]:
+    drive = sc["drive_" + key]
+    deps = made[name]["made_from"]["deps"]
+    if end:
+        other = deps != {drive: made.get(drive, {}).get("stamp")}
+    else:
+        drive_rec = made.get(drive, {}).get("made_from")
+        other = drive_rec and drive_rec["deps"] != deps
+    if other:
         raise BadInput("%s started from another state than %s (made.json); tools/paper %s "
-                       "--out %s remakes it" % (name, sc["drive_" + key], sc["size"], out))
-    return response_grid(path, D)
+                       "--out %s remakes it" % (name, drive, sc["size"], out))
+    return response_grid(path, D, start["id"] if end else None)
 
 
 def save_maps(path, windows, course, bonds, meta):
@@ -320,6 +329,10 @@ def drives(out, size, sc, res, maps=False):
             res["drive_" + key]["linear"] = dict(
                 against_linear(w["last"], lin, sc["freq"], D, sc["accel"]),
                 corr_early=linear_correlation(w["early"], lin, D))
+            lin_end = linear_reference(out, sc, key, lin)
+            if lin_end is not None:
+                res["drive_" + key]["linear"]["end"] = dict(
+                    against_end(w["last"], lin, lin_end, D), t=lin_end["step"] * float(meta["dt"]))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])
@@ -563,7 +576,11 @@ def linear_rows(res, sc):
              "drive starts from, at the drive's frequency, acceleration and damping, against "
              "the drive's last window (the correlation also against the early one, which ends "
              "at half the drive); a bond opens where its oscillation (the drive's first "
-             "harmonic) reaches its static overlap.", "",
+             "harmonic) reaches its static overlap. The response of the state near each "
+             "drive's end (its last restart, at the start of in.drive's last chunk) tells the "
+             "packing's own "
+             "change (settling) from the drive's nonlinearity: a drive that follows its changed "
+             "state correlates with that state's response.", "",
              "| | mono | poly |", "|---|---|---|"]
     for label, fmt in (
             ("complex correlation of the x maps (interior; 1: the same map): last window "
@@ -576,9 +593,21 @@ def linear_rows(res, sc):
             ("a bond's swing in the drive over the linear prediction (median)",
              lambda d: _f(d["swing_ratio"], 3)),
             ("the bonds the linear response opens: median distance to its nearest x peak, "
-             "theirs / all touching bonds' (share within 5 D)", _near_text)):
+             "theirs / all touching bonds' (share within 5 D)", _near_text),
+            ("the state near the drive's end (its last restart): time; largest move of a bead "
+             "from the start; correlation of its linear response with the last window / with "
+             "the start's linear response; its x peaks", _end_text)):
         rows.append("| %s | %s | %s |" % (label, fmt(lm), fmt(lp)))
     return rows + [""]
+
+
+def _end_text(d):
+    e = d.get("end")
+    if e is None:
+        return "not computed"
+    return "t = %s s; %s D; %s / %s; %d peaks" % (_f(e["t"], 4), _f(e["moved"], 3),
+                                                   _f(e["corr"], 4), _f(e["corr_states"], 4),
+                                                   e["peaks"])
 
 
 def _near_text(d):

@@ -76,21 +76,32 @@ def map_dump(outdir, dscale, freq):
     return os.path.join(outdir, "maps", map_name(dscale, freq) + ".dump")
 
 
-def response_grid(path, D):
+def response_grid(path, D, ids=None):
     """A response dump of in.response on the lattice grid [row, column]:
-    id, x, y, diameter and the x, y acceleration amplitude and phase; a BadInput naming
-    the file if a column is missing or the beads are not rows."""
-    _, d = io.read_dump(path)
+    id, x, y, diameter and the x, y acceleration amplitude and phase, and
+    the state's step; a BadInput naming the file if a column is missing or
+    the beads are not rows. ids: the grid's IDs (another grid's "id") to
+    place the beads by, for a state whose beads left their lattice sites
+    (a drive's end)."""
+    step, d = io.read_dump(path)
     missing = [c for c in ("id", "x", "y", "diameter") + tuple(COLUMNS) if c not in d]
     if missing:
         raise io.BadInput("%s: no column %s (in.response's dumps have id x y diameter "
                           "c_lin[1..4])" % (path, " ".join(missing)))
-    nx = row_length(d["y"], D)
-    try:
-        idx = io.lattice(d["x"], d["y"], nx)
-    except ValueError as e:
-        raise io.BadInput("%s: %s" % (path, e))
+    if ids is None:
+        nx = row_length(d["y"], D)
+        try:
+            idx = io.lattice(d["x"], d["y"], nx)
+        except ValueError as e:
+            raise io.BadInput("%s: %s" % (path, e))
+    else:
+        # read_dump sorts by id
+        idx = np.searchsorted(d["id"], ids)
+        if not (idx < len(d["id"])).all() or not (d["id"][np.minimum(idx, len(d["id"]) - 1)]
+                                                  == ids).all() or len(d["id"]) != ids.size:
+            raise io.BadInput("%s: other beads than the drive's" % path)
     g = {k: d[k][idx] for k in ("id", "x", "y", "diameter")}
+    g["step"] = step
     for column, name in COLUMNS.items():
         g[name] = d[column][idx]
     return g
@@ -134,21 +145,43 @@ def bond_swings(g, freq, D):
     return out
 
 
-def linear_correlation(g, lin, D):
+def largest_move(g, h):
+    """The largest distance of a bead's positions in two grids (m)."""
+    return float(np.hypot(g["x"] - h["x"], g["y"] - h["y"]).max())
+
+
+def linear_correlation(g, lin, D, within=1e-3):
     """The complex correlation of a drive window's x map g with the linear
     response lin over the interior (1: the same map up to one complex
     factor); a BadInput unless both grids hold the same beads where the
     drive started: the same IDs and diameters (to 1e-6) at the same
-    positions (to 1e-3 D; the packings of one size share their IDs, so the
-    IDs alone do not tell another packing or state)."""
+    positions (to within D; the packings of one size share their IDs, so
+    the IDs alone do not tell another packing or state)."""
     same = g["id"].shape == lin["id"].shape and (g["id"] == lin["id"]).all() and \
         np.allclose(g["diameter"], lin["diameter"], rtol=1e-6, atol=0) and \
-        max(np.abs(g["x"] - lin["x"]).max(), np.abs(g["y"] - lin["y"]).max()) < 1e-3 * D
+        largest_move(g, lin) < within * D
     if not same:
         raise io.BadInput("the drive's window and the linear response hold other beads, "
                           "diameters or positions at the same lattice sites: not the drive's "
-                          "starting state")
+                          "%s state" % ("starting" if np.isfinite(within) else "end"))
     return drive.complex_correlation(complex_x(lin), complex_x(g))
+
+
+def against_end(g, lin, lin_end, D):
+    """A drive's last window g against the linear response lin_end of the
+    state the drive ended in, beside lin of its start: their complex
+    correlations with g and with each other, the largest move of a bead
+    between the two states (in D) and lin_end's x peaks (on the lattice of
+the start). A drive that
+    follows its own state's change (a settling packing) correlates with
+    lin_end where it does not with lin; a BadInput unless lin_end holds the
+    same beads (IDs and diameters: any positions, where the drive took
+    them; a surface bead may hop by a diameter)."""
+    return dict(corr=linear_correlation(g, lin_end, D, within=np.inf),
+                corr_states=drive.complex_correlation(complex_x(lin), complex_x(lin_end)),
+                moved=largest_move(lin, lin_end) / D,
+                # on the lattice of the drive's start, as the drive's windows
+                peaks=drive.peaks(lin_end["ax_amp"], lin["x"], lin["y"], D)["n_peaks"])
 
 
 def against_linear(g, lin, freq, D, accel=None):

@@ -249,8 +249,8 @@ def check_drive_settings(out, scratch):
            os.environ["GRANWAVE_LMP"], "--drive", "accel=9.81", "--drive", "gamma_n=100"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    # the drives and the linear responses of their starting states at their settings
-    assert proc.stdout.startswith("4 runs to do (0 resumed)"), proc.stdout
+    # the drives and the linear responses of their starting and end states at their settings
+    assert proc.stdout.startswith("6 runs to do (0 resumed)"), proc.stdout
     for key in ("mono", "poly"):
         log = open(os.path.join(other, "logs", "drive_%s_16x8_g9.81.log" % key)).read()
         assert re.search(r"^pair_coeff \* \* (hertz )?\S+ 100 ", log, re.M), "damping not passed"
@@ -277,21 +277,39 @@ def check_drive_settings(out, scratch):
     for key in ("mono", "poly"):
         assert set(got["drive_" + key]["linear"]) >= {"corr", "corr_early", "open_drive",
                                                       "open_linear", "swing_ratio"}
-        log = open(os.path.join(other, "logs", "linear_%s_16x8_g9.81.log" % key)).read()
-        wall = re.search(r"^fix +drive left wall/drive x sine 2\.48\d*e-05 100(\.0)?$", log, re.M)
-        damping = re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M)
-        assert wall and damping, "settings not passed"
+        for name in ("linear", "linear_end"):
+            log = open(os.path.join(other, "logs", "%s_%s_16x8_g9.81.log" % (name, key))).read()
+            wall = re.search(r"^fix +wall left wall/drive x sine 2\.48\d*e-05 100(\.0)?$", log,
+                             re.M)
+            damping = re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M)
+            assert wall and damping, "settings not passed"
+        # near the end: from the drive's own last restart, its beads as far from
+        # the start as the drive's thermo (largest displacement, 5 digits) says
+        # at that restart's step
+        assert re.search(r"^read_restart +drive_%s_16x8_g9\.81\.restart$" % key, log, re.M), log
+        end = got["drive_" + key]["linear"]["end"]
+        step = round(end["t"] / granwave_io.inputs_params("in.drive")["dt"])
+        drive_log = open(os.path.join(other, "logs", "drive_%s_16x8_g9.81.log" % key)).read()
+        dmax = float(re.search(r"^ +%d +(\S+ +){4}(\S+)" % step, drive_log, re.M).group(2))
+        print("%s drive at 1 g: at t = %g s (step %d) moved %.6g D, the drive's thermo %.6g D; "
+              "%s" % (key, end["t"], step, end["moved"], dmax / 1e-3, end))
+        assert 0 < step < 80000 and abs(end["moved"] - dmax / 1e-3) < 1e-4 * end["moved"], end
+        assert 0 < end["corr_states"] < 1, end
     assert "### The drives against the linear response of their starting states" in report
     made = json.load(open(os.path.join(other, "made.json")))
-    record = made["linear_mono_16x8_g9.81"]["made_from"]
-    kept = dict(record)
-    gamma_off = {k: v for k, v in kept["variables"].items() if k != "gamma_n"}
-    for key, value, pattern in (
-            ("variables", dict(kept["variables"], accel="4.905"),
+    lin, lin_end = "linear_mono_16x8_g9.81", "linear_end_mono_16x8_g9.81"
+    gamma_off = {k: v for k, v in made[lin]["made_from"]["variables"].items() if k != "gamma_n"}
+    for name, key, value, pattern in (
+            (lin, "variables", dict(made[lin]["made_from"]["variables"], accel="4.905"),
              "linear_mono_16x8_g9.81 ran with accel 4.905, not the accel 9.81 asked for"),
-            ("variables", gamma_off, "ran with gamma_n of in.response, not the gamma_n 100"),
-            ("deps", {"mono_16x8_g9.81": "0"}, "started from another state than "
-             "drive_mono_16x8_g9.81")):
+            (lin, "variables", gamma_off, "ran with gamma_n of in.response, not the gamma_n 100"),
+            (lin, "deps", {"mono_16x8_g9.81": "0"}, "started from another state than "
+             "drive_mono_16x8_g9.81"),
+            # the end state of another run of the drive
+            (lin_end, "deps", {"drive_mono_16x8_g9.81": "0"}, "linear_end_mono_16x8_g9.81 "
+             "started from another state than drive_mono_16x8_g9.81")):
+        record = made[name]["made_from"]
+        kept = dict(record)
         record[key] = value
         json.dump(made, open(os.path.join(other, "made.json"), "w"))
         proc = subprocess.run(cmd[:3] + ["--report-only", "--out", other] + cmd[7:],
@@ -339,7 +357,7 @@ def check_drive_settings(out, scratch):
 
 def check_dry_run(out, scratch):
     """--dry-run lists what a run would make and makes nothing: none of a
-    finished run, its two drives and their linear references under other
+    finished run, its two drives and their four linear references under other
     settings, every run of a new
     directory (which it does not create); a bad argument is refused."""
     paper = ["/usr/bin/python3", os.path.join(tools, "paper"), "test", "--lmp",
@@ -349,7 +367,8 @@ def check_dry_run(out, scratch):
     for argv, todo in ((["--out", out], []),
                        (["--out", out, "--drive", "accel=1"],
                         ["drive_mono_16x8_g9.81", "linear_mono_16x8_g9.81",
-                         "drive_poly_16x8_g9.81", "linear_poly_16x8_g9.81"]),
+                         "linear_end_mono_16x8_g9.81", "drive_poly_16x8_g9.81",
+                         "linear_poly_16x8_g9.81", "linear_end_poly_16x8_g9.81"]),
                        (["--out", new], [t.name for t in pipeline.tasks("test")])):
         proc = subprocess.run(paper + argv, capture_output=True, text=True)
         assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -361,7 +380,7 @@ def check_dry_run(out, scratch):
                          (["--matrix", out], "--report-only and --matrix make none")):
         proc = subprocess.run(paper + ["--out", new] + bad, capture_output=True, text=True)
         assert proc.returncode == 2 and pattern in proc.stderr, proc.stderr
-    print("--dry-run: 0, 4 and %d runs listed, nothing made; a bad argument and --matrix "
+    print("--dry-run: 0, 6 and %d runs listed, nothing made; a bad argument and --matrix "
           "refused" % len(todo))
 
 

@@ -27,7 +27,9 @@ static overlaps' change of the geometry; the bonds' overlaps in the time
 domain swing as bond_swings predicts, to 5 % at half the first change, and
 at 3 x the acceleration where 10 % open, only bonds predicted to open do;
 a drive from the static state is its linear response at 1e-5 g
-(scan.against_linear) and not at 0.5 g.
+(scan.against_linear) and not at 0.5 g, where the state it ends in has
+rearranged and its linear response is nearer the drive's
+(scan.against_end, in.response on the drive's restart).
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -278,6 +280,17 @@ def check_against_linear(tmp):
     same = scan.against_linear(lin, lin, F, D)
     assert abs(same["corr"] - 1) < 1e-12 and same["swing_ratio"] == 1, same
     assert same["open_drive"] == same["open_linear"] and same["peaks_drive"] == same["peaks_linear"]
+    # the end state's reference: the same state is correlation 1, moved 0;
+    # a state moved by 2 D is compared (beads hop), one of other diameters
+    # (another packing) is not
+    e = scan.against_end(lin, lin, lin, D)
+    assert abs(e["corr"] - 1) < 1e-12 and abs(e["corr_states"] - 1) < 1e-12 and e["moved"] == 0
+    assert abs(scan.against_end(lin, lin, dict(lin, y=lin["y"] + 2 * D), D)["moved"] - 2) < 1e-9
+    try:
+        scan.against_end(lin, lin, dict(lin, diameter=lin["diameter"] * 1.01), D)
+        raise AssertionError("an end state of other diameters was compared")
+    except io.BadInput as e:
+        assert "not the drive's end state" in str(e), e
     # the packings of a size share their IDs: another packing (other
     # diameters) or another state (positions moved by 0.01 D) is refused
     for what, other in (("diameters", dict(lin, diameter=lin["diameter"] * 1.01)),
@@ -298,6 +311,19 @@ def check_against_linear(tmp):
         r = scan.against_linear(g, lin, F, D)
         print("in.drive at %.3g g against the linear response: %s" % (accel / 9.81, ", ".join(
             "%s %.10g" % kv for kv in sorted(r.items()))))
+        # in.response on the drive's own restart: the state it ended in
+        dc.run(os.path.join(inputs, "in.response"), tmp, 1, inputs=inputs, freq=F, accel=9.81e-5,
+               out=out + "_end.dump", **{"in": out + ".restart"})
+        e = scan.against_end(g, lin, scan.response_grid(os.path.join(tmp, out + "_end.dump"), D),
+                             D)
+        print("  its end state: %s" % e)
+        if accel < 1e-3:
+            # the wall's displacement at the end, 1.6e-7 D, moves the state that little
+            assert e["moved"] < 1e-6 and abs(e["corr_states"] - 1) < 1e-5 and \
+                abs(e["corr"] - 1) < 1e-5, e
+        else:
+            # 0.003 D and 0.87 measured: the packing rearranged, and the drive follows it
+            assert e["corr_states"] < 0.99 and e["corr"] > r["corr"], (e, r)
         if accel < 1e-3:
             # what is left of the start-up after 50 cycles: 1.8e-8 and 2.3e-4 measured
             # (from a static poly 16 x 8 state over 160 cycles: 1e-12 and 1.2e-8)
