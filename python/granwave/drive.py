@@ -258,8 +258,13 @@ def peaks(amp, x, y, D):
         found.append(dict(row=int(top // nc) + 1, column=int(top % nc) + 1,
                           residual=float(rho.ravel()[top]), size=int(len(members))))
     found.sort(key=lambda p: -p["residual"])
+    # the linear response of a state whose beads are in flight, alone or as
+    # a cluster without contact to the rest (the decks' mono drive near its
+    # end: 579 surface beads), is 0 there: its ln(residual), -inf, is far off
+    with np.errstate(divide="ignore"):
+        irregularity = float(1.4826 * np.median(np.abs(np.log(rho))))
     return dict(n_peaks=len(found), peaks=found, share=share / float(np.sum(a ** 2)),
-                irregularity=float(1.4826 * np.median(np.abs(np.log(rho)))), ipr=ipr(a),
+                irregularity=irregularity, ipr=ipr(a),
                 isolated=int(hot.sum()) - sum(p["size"] for p in found))
 
 
