@@ -242,7 +242,13 @@ def peaks(amp, x, y, D):
     amplitude is meaningless, do not dominate it; 0.57 for Rayleigh speckle);
     the IPR of the raw amplitude."""
     a = interior(amp)
-    rho = a / local_trend(a)
+    # the linear response of a state whose beads are in flight, alone or as
+    # a cluster without contact to the rest (the decks' mono drive near its
+    # end: 579 surface beads), is 0 there: a residual of 0 (its ln, -inf, is
+    # far off) or, where the trend is 0 too, nan (no peak, and left out of
+    # the irregularity)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = a / local_trend(a)
     nr, nc = rho.shape
     i, j = checked_pairs(interior(x), interior(y), D)
     hot = ((rho > PEAK) & (a > np.median(a))).ravel()
@@ -258,11 +264,8 @@ def peaks(amp, x, y, D):
         found.append(dict(row=int(top // nc) + 1, column=int(top % nc) + 1,
                           residual=float(rho.ravel()[top]), size=int(len(members))))
     found.sort(key=lambda p: -p["residual"])
-    # the linear response of a state whose beads are in flight, alone or as
-    # a cluster without contact to the rest (the decks' mono drive near its
-    # end: 579 surface beads), is 0 there: its ln(residual), -inf, is far off
     with np.errstate(divide="ignore"):
-        irregularity = float(1.4826 * np.median(np.abs(np.log(rho))))
+        irregularity = float(1.4826 * np.nanmedian(np.abs(np.log(rho))))
     return dict(n_peaks=len(found), peaks=found, share=share / float(np.sum(a ** 2)),
                 irregularity=irregularity, ipr=ipr(a),
                 isolated=int(hot.sum()) - sum(p["size"] for p in found))
