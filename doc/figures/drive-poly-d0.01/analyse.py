@@ -1,11 +1,13 @@
 """The poly time-domain drives at damping x 0.01 (in.drive by hand from the
 full run's poly_256x256_g9.81.eq, -var gamma_n 100 -var gamma_s 50, windows
 of 8 cycles): at 0.5 g over 1.28 s (drive_poly_d0.01) and at 1e-3 g over
-0.32 s (disc/drive_poly_1e-3g, -var accel 0.00981 -var duration 0.32),
-measured as Sec. IV measures the full run's drive, beside the linear
-response of their starting state at the same damping (in.response -var
-dscale 0.01 on the same restart: lin_eq_d0.01.dump), as the report's linear
-table measures it (scan.against_linear).
+0.32 s and 0.64 s (disc/drive_poly_1e-3g, disc064/drive_poly_1e-3g, -var
+accel 0.00981 -var duration 0.32 or 0.64), measured as Sec. IV measures the
+full run's drive, beside the linear response of their starting state at
+the same damping (in.response -var dscale 0.01 on the same restart:
+lin_eq_d0.01.dump) and of the state near each drive's end (in.response
+-var dscale 0.01 on the drive's restart: NAME.linear_end.dump), as the
+report's linear table measures them (scan.against_linear, against_end).
 usage: analyse.py RUN_DIR"""
 import os
 import sys
@@ -21,7 +23,8 @@ lin = scan.response_grid(os.path.join(RUN, "lin_eq_d0.01.dump"), D)
 pl = dr.peaks(lin["ax_amp"], lin["x"], lin["y"], D)
 print("linear response of the starting state (x 0.01): %d peaks, irregularity %.3g" % (
     pl["n_peaks"], pl["irregularity"]))
-for name, accel in (("drive_poly_d0.01", 4.905), ("disc/drive_poly_1e-3g", 0.00981)):
+for name, accel in (("drive_poly_d0.01", 4.905), ("disc/drive_poly_1e-3g", 0.00981),
+                    ("disc064/drive_poly_1e-3g", 0.00981)):
     prefix = os.path.join(RUN, name)
     windows, meta = report.read_windows(prefix, dt)
     # the maps on the lattice of the drive's start: at 0.5 g surface beads hop up to 1 D
@@ -49,6 +52,11 @@ for name, accel in (("drive_poly_d0.01", 4.905), ("disc/drive_poly_1e-3g", 0.009
           "(all bonds %.3g D), %.3g within 5 D (all %.3g)" % (
               n["opening"], accel / 9.81, n["median_open"], n["median_all"], n["near_open"],
               n["near_all"]))
+    end = scan.response_grid(prefix + ".linear_end.dump", D, lin["id"])
+    e = scan.against_end(grids["last"], lin, end, D)
+    print("  the state near the end (t = %g s): largest move %.3g D; its linear response against "
+          "the last window %.4f, against the start's %.4f; %d x peaks" % (
+              end["step"] * dt, e["moved"], e["corr"], e["corr_states"], e["peaks"]))
 # the full run's poly drive (decks' damping), from the committed maps
 w, course, bonds, meta = report.load_maps(os.path.join(ROOT, "doc", "figures", "full", "maps",
                                                        "drive_poly.npz"))
