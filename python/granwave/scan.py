@@ -96,10 +96,9 @@ def response_grid(path, D, ids=None):
             raise io.BadInput("%s: %s" % (path, e))
     else:
         # read_dump sorts by id
-        idx = np.searchsorted(d["id"], ids)
-        if not (idx < len(d["id"])).all() or not (d["id"][np.minimum(idx, len(d["id"]) - 1)]
-                                                  == ids).all() or len(d["id"]) != ids.size:
+        if not np.array_equal(np.sort(ids, axis=None), d["id"]):
             raise io.BadInput("%s: other beads than the drive's" % path)
+        idx = np.searchsorted(d["id"], ids)
     g = {k: d[k][idx] for k in ("id", "x", "y", "diameter")}
     g["step"] = step
     for column, name in COLUMNS.items():

@@ -314,9 +314,18 @@ def check_against_linear(tmp):
         # in.response on the drive's own restart: the state it ended in
         dc.run(os.path.join(inputs, "in.response"), tmp, 1, inputs=inputs, freq=F, accel=9.81e-5,
                out=out + "_end.dump", **{"in": out + ".restart"})
-        e = scan.against_end(g, lin, scan.response_grid(os.path.join(tmp, out + "_end.dump"), D),
-                             D)
+        end = os.path.join(tmp, out + "_end.dump")
+        e = scan.against_end(g, lin, scan.response_grid(end, D), D)
         print("  its end state: %s" % e)
+        # placed by the start's IDs (for beads that left their sites): the same
+        # grid here; the IDs of other beads are refused
+        by_ids = scan.response_grid(end, D, lin["id"])
+        assert all(np.array_equal(v, scan.response_grid(end, D)[k]) for k, v in by_ids.items())
+        try:
+            scan.response_grid(end, D, lin["id"][:, :-1])
+            raise AssertionError("a grid of other IDs was read")
+        except io.BadInput as err:
+            assert "other beads than the drive's" in str(err), err
         if accel < 1e-3:
             # the wall's displacement at the end, 1.6e-7 D, moves the state that little
             assert e["moved"] < 1e-6 and abs(e["corr_states"] - 1) < 1e-5 and \
