@@ -332,7 +332,9 @@ def drives(out, size, sc, res, maps=False):
             lin_end = linear_reference(out, sc, key, lin)
             if lin_end is not None:
                 res["drive_" + key]["linear"]["end"] = dict(
-                    against_end(w["last"], lin, lin_end, D), t=lin_end["step"] * float(meta["dt"]))
+                    against_end(w["last"], lin, lin_end, D,
+                                sc["accel"] / (2 * math.pi * sc["freq"]) ** 2),
+                    t=lin_end["step"] * float(meta["dt"]))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
             round(w["last"]["time"] * sc["freq"]), round(sc["duration"] * sc["freq"]), sc["freq"])
@@ -578,9 +580,11 @@ def linear_rows(res, sc):
              "at half the drive); a bond opens where its oscillation (the drive's first "
              "harmonic) reaches its static overlap. The response of the state near each "
              "drive's end (its last restart, at the start of in.drive's last chunk) tells the "
-             "packing's own "
-             "change (settling) from the drive's nonlinearity: a drive that follows its changed "
-             "state correlates with that state's response.", "",
+             "packing's own change (settling) from the drive's nonlinearity: a drive that "
+             "follows its changed state correlates with that state's response. The restart is "
+             "a snapshot, its beads displaced by their oscillation there (about the wall's "
+             "amplitude), so it tells the state's own change only where the move is well "
+             "above that amplitude.", "",
              "| | mono | poly |", "|---|---|---|"]
     for label, fmt in (
             ("complex correlation of the x maps (interior; 1: the same map): last window "
@@ -594,9 +598,10 @@ def linear_rows(res, sc):
              lambda d: _f(d["swing_ratio"], 3)),
             ("the bonds the linear response opens: median distance to its nearest x peak, "
              "theirs / all touching bonds' (share within 5 D)", _near_text),
-            ("the state near the drive's end (its last restart): time; largest move of a bead "
-             "from the start; correlation of its linear response with the last window / with "
-             "the start's linear response; its x peaks", _end_text)):
+            ("the state near the drive's end (its last restart): time; largest move of an "
+             "interior bead from the start (the drive's wall amplitude); correlation of its "
+             "linear response with the last window / with the start's linear response; its x "
+             "peaks", _end_text)):
         rows.append("| %s | %s | %s |" % (label, fmt(lm), fmt(lp)))
     return rows + [""]
 
@@ -605,9 +610,9 @@ def _end_text(d):
     e = d.get("end")
     if e is None:
         return "not computed"
-    return "t = %s s; %s D; %s / %s; %d peaks" % (_f(e["t"], 4), _f(e["moved"], 3),
-                                                   _f(e["corr"], 4), _f(e["corr_states"], 4),
-                                                   e["peaks"])
+    return "t = %s s; %s D (%s D); %s / %s; %d peaks" % (
+        _f(e["t"], 4), _f(e["moved"], 3), _f(e["amplitude"], 2), _f(e["corr"], 4),
+        _f(e["corr_states"], 4), e["peaks"])
 
 
 def _near_text(d):

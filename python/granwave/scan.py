@@ -160,25 +160,32 @@ def linear_correlation(g, lin, D, within=1e-3):
         np.allclose(g["diameter"], lin["diameter"], rtol=1e-6, atol=0) and \
         largest_move(g, lin) < within * D
     if not same:
-        raise io.BadInput("the drive's window and the linear response hold other beads, "
-                          "diameters or positions at the same lattice sites: not the drive's "
-                          "%s state" % ("starting" if np.isfinite(within) else "end"))
+        raise io.BadInput("the drive's window and the linear response hold other beads or "
+                          "diameters%s at the same lattice sites: not the drive's %s state" % (
+                              (" or positions", "starting") if np.isfinite(within) else
+                              ("", "end")))
     return drive.complex_correlation(complex_x(lin), complex_x(g))
 
 
-def against_end(g, lin, lin_end, D):
-    """A drive's last window g against the linear response lin_end of the
-    state the drive ended in, beside lin of its start: their complex
-    correlations with g and with each other, the largest move of a bead
-    between the two states (in D) and lin_end's x peaks (on the lattice of
-the start). A drive that
-    follows its own state's change (a settling packing) correlates with
-    lin_end where it does not with lin; a BadInput unless lin_end holds the
-    same beads (IDs and diameters: any positions, where the drive took
-    them; a surface bead may hop by a diameter)."""
+def against_end(g, lin, lin_end, D, amplitude):
+    """A drive's last window g against the linear response lin_end of a
+    state near the drive's end (its last restart), beside lin of its start:
+    lin_end's complex correlation with g and with lin, the largest move of
+    an interior bead between the two states and the drive's displacement
+    amplitude at the wall (both in D), and lin_end's x peaks (on the lattice
+    of the start). The restart is a snapshot: its beads are where their
+    oscillation has them at that step (at most about the wall's amplitude
+    from their mean), so the move is the packing's own change, and lin_end
+    the response of its changed state, only where the move is well above
+    the amplitude. A drive that follows its state's change (a settling
+    packing) correlates with lin_end where it does not with lin; a BadInput
+    unless lin_end holds the same beads (IDs and diameters: any positions,
+    where the drive took them; a surface bead may hop by a diameter)."""
     return dict(corr=linear_correlation(g, lin_end, D, within=np.inf),
                 corr_states=drive.complex_correlation(complex_x(lin), complex_x(lin_end)),
-                moved=largest_move(lin, lin_end) / D,
+                moved=largest_move({k: drive.interior(lin[k]) for k in "xy"},
+                                   {k: drive.interior(lin_end[k]) for k in "xy"}) / D,
+                amplitude=amplitude / D,
                 # on the lattice of the drive's start, as the drive's windows
                 peaks=drive.peaks(lin_end["ax_amp"], lin["x"], lin["y"], D)["n_peaks"])
 

@@ -277,23 +277,28 @@ def check_drive_settings(out, scratch):
     for key in ("mono", "poly"):
         assert set(got["drive_" + key]["linear"]) >= {"corr", "corr_early", "open_drive",
                                                       "open_linear", "swing_ratio"}
-        for name in ("linear", "linear_end"):
-            log = open(os.path.join(other, "logs", "%s_%s_16x8_g9.81.log" % (name, key))).read()
+        logs = {name: open(os.path.join(other, "logs", "%s_%s_16x8_g9.81.log" % (name, key))).read()
+                for name in ("linear", "linear_end")}
+        for log in logs.values():
             wall = re.search(r"^fix +wall left wall/drive x sine 2\.48\d*e-05 100(\.0)?$", log,
                              re.M)
             damping = re.search(r"^pair_coeff +\* \* \S+ 100 5000$", log, re.M)
             assert wall and damping, "settings not passed"
-        # near the end: from the drive's own last restart, its beads as far from
-        # the start as the drive's thermo (largest displacement, 5 digits) says
-        # at that restart's step
-        assert re.search(r"^read_restart +drive_%s_16x8_g9\.81\.restart$" % key, log, re.M), log
+        # near the end: from the drive's own last restart, at the start of its
+        # last chunk (in.drive's 32 of 80000 steps: step 77500), its interior
+        # beads at most as far from the start as the drive's thermo (the
+        # largest displacement of any bead, walls included, 5 digits) says there
+        assert re.search(r"^read_restart +drive_%s_16x8_g9\.81\.restart$" % key,
+                         logs["linear_end"], re.M), logs["linear_end"]
         end = got["drive_" + key]["linear"]["end"]
         step = round(end["t"] / granwave_io.inputs_params("in.drive")["dt"])
         drive_log = open(os.path.join(other, "logs", "drive_%s_16x8_g9.81.log" % key)).read()
         dmax = float(re.search(r"^ +%d +(\S+ +){4}(\S+)" % step, drive_log, re.M).group(2))
-        print("%s drive at 1 g: at t = %g s (step %d) moved %.6g D, the drive's thermo %.6g D; "
-              "%s" % (key, end["t"], step, end["moved"], dmax / 1e-3, end))
-        assert 0 < step < 80000 and abs(end["moved"] - dmax / 1e-3) < 1e-4 * end["moved"], end
+        print("%s drive at 1 g: at t = %g s (step %d) an interior bead moved %.6g D, any bead "
+              "%.6g D (the drive's thermo), the wall's amplitude %.3g D; %s" % (
+                  key, end["t"], step, end["moved"], dmax / 1e-3, end["amplitude"], end))
+        assert step == 77500 and 0 < end["moved"] <= dmax / 1e-3 * (1 + 1e-4), end
+        assert abs(end["amplitude"] - 9.81 / (2 * math.pi * 100) ** 2 / 1e-3) < 1e-12, end
         assert 0 < end["corr_states"] < 1, end
     assert "### The drives against the linear response of their starting states" in report
     made = json.load(open(os.path.join(other, "made.json")))

@@ -27,9 +27,10 @@ static overlaps' change of the geometry; the bonds' overlaps in the time
 domain swing as bond_swings predicts, to 5 % at half the first change, and
 at 3 x the acceleration where 10 % open, only bonds predicted to open do;
 a drive from the static state is its linear response at 1e-5 g
-(scan.against_linear) and not at 0.5 g, where the state it ends in has
-rearranged and its linear response is nearer the drive's
-(scan.against_end, in.response on the drive's restart).
+(scan.against_linear) and not at 0.5 g; the state of its last restart
+(scan.against_end, in.response on the drive's restart) is the start
+displaced by the oscillation, at most about the wall's amplitude, at 0.5 g
+with another response.
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -283,11 +284,12 @@ def check_against_linear(tmp):
     # the end state's reference: the same state is correlation 1, moved 0;
     # a state moved by 2 D is compared (beads hop), one of other diameters
     # (another packing) is not
-    e = scan.against_end(lin, lin, lin, D)
+    e = scan.against_end(lin, lin, lin, D, 0.0)
     assert abs(e["corr"] - 1) < 1e-12 and abs(e["corr_states"] - 1) < 1e-12 and e["moved"] == 0
-    assert abs(scan.against_end(lin, lin, dict(lin, y=lin["y"] + 2 * D), D)["moved"] - 2) < 1e-9
+    assert abs(scan.against_end(lin, lin, dict(lin, y=lin["y"] + 2 * D), D, 0.0)["moved"] - 2) \
+        < 1e-9
     try:
-        scan.against_end(lin, lin, dict(lin, diameter=lin["diameter"] * 1.01), D)
+        scan.against_end(lin, lin, dict(lin, diameter=lin["diameter"] * 1.01), D, 0.0)
         raise AssertionError("an end state of other diameters was compared")
     except io.BadInput as e:
         assert "not the drive's end state" in str(e), e
@@ -315,7 +317,8 @@ def check_against_linear(tmp):
         dc.run(os.path.join(inputs, "in.response"), tmp, 1, inputs=inputs, freq=F, accel=9.81e-5,
                out=out + "_end.dump", **{"in": out + ".restart"})
         end = os.path.join(tmp, out + "_end.dump")
-        e = scan.against_end(g, lin, scan.response_grid(end, D), D)
+        e = scan.against_end(g, lin, scan.response_grid(end, D), D,
+                             accel / (2 * np.pi * F) ** 2)
         print("  its end state: %s" % e)
         # placed by the start's IDs (for beads that left their sites): the same
         # grid here; the IDs of other beads are refused
@@ -326,13 +329,16 @@ def check_against_linear(tmp):
             raise AssertionError("a grid of other IDs was read")
         except io.BadInput as err:
             assert "other beads than the drive's" in str(err), err
+        # from the static state nothing settles: the last restart (1.5625
+        # cycles per chunk, mid-cycle) holds the beads where their oscillation
+        # has them, the interior at most about the wall's amplitude from the
+        # start (2.6e-7 D against 1.6e-7 D; 0.0029 D against 0.008 D measured)
+        assert e["moved"] < 3 * e["amplitude"], e
         if accel < 1e-3:
-            # the wall's displacement at the end, 1.6e-7 D, moves the state that little
-            assert e["moved"] < 1e-6 and abs(e["corr_states"] - 1) < 1e-5 and \
-                abs(e["corr"] - 1) < 1e-5, e
+            assert abs(e["corr_states"] - 1) < 1e-5 and abs(e["corr"] - 1) < 1e-5, e
         else:
-            # 0.003 D and 0.87 measured: the packing rearranged, and the drive follows it
-            assert e["corr_states"] < 0.99 and e["corr"] > r["corr"], (e, r)
+            # at 0.5 g the snapshot's open contacts make another response (0.87)
+            assert e["corr_states"] < 0.99, e
         if accel < 1e-3:
             # what is left of the start-up after 50 cycles: 1.8e-8 and 2.3e-4 measured
             # (from a static poly 16 x 8 state over 160 cycles: 1e-12 and 1.2e-8)

@@ -11,6 +11,7 @@ lin_static80.dump) and of the state near the drive's end (in.response on
 the drive's restart: drive_mono_static_80.linear_end.dump), as the report's
 linear table measures them (scan.against_linear, against_end).
 usage: analyse.py RUN_DIR"""
+import math
 import os
 import sys
 
@@ -21,17 +22,17 @@ from granwave import drive as dr, io, report, scan  # noqa: E402
 D, NX, FREQ, ACCEL = 1e-3, 256, 80.0, 0.00981
 RUN = sys.argv[1]
 dt = io.inputs_params("in.drive")["dt"]
-nr = NX
-width, height = (NX - 1) * D, (nr - 1) * io.ROW * D
 
 
 def shift_text(g):
+    """scan.phase_shift: "right" is Sec. IV's rule agreeing (rule_phase_line)."""
     ph = scan.phase_shift(g, D)
     ln = ph["line"]
-    return "phase shift %s (jumps %.4f; longest line %s)" % (
+    return "phase shift %s (jumps %.4f; longest line %s); Sec. IV's phase-line rule: %s" % (
         ph["shift"], ph["jump_fraction"], "none" if ln is None else
         "%.1f D at %.1f deg, spread %.3g, step %.2f rad" % (ln["length"], ln["angle"],
-                                                           ln["spread"], ph["step"]))
+                                                           ln["spread"], ph["step"]),
+        dr.AGREES if ph["shift"] == "right" else dr.DISAGREES)
 
 
 lin = scan.response_grid(os.path.join(RUN, "lin_static80.dump"), D)
@@ -46,16 +47,15 @@ print("drive_mono_static_80 (%g g, windows of 8 cycles ending at %s s):" % (
 for w in ("early", "prev", "last"):
     g = grids[w]
     p = dr.peaks(g["ax_amp"], g["x"], g["y"], D)
-    verdict = dr.rule_phase_line(dr.phase_jumps(g, D), width, height)[0]
-    print("  %s window: %d x peaks; %s; Sec. IV's phase-line rule: %s; correlation with the "
-          "linear response %.6f" % (w, p["n_peaks"], shift_text(g), verdict,
-                                    scan.linear_correlation(g, lin, D)))
+    print("  %s window: %d x peaks; %s; correlation with the linear response %.6f" % (
+        w, p["n_peaks"], shift_text(g), scan.linear_correlation(g, lin, D)))
 a = scan.against_linear(grids["last"], lin, FREQ, D, ACCEL)
 print("  last window against the linear response: touching bonds opening every cycle: drive "
       "%.4f, predicted %.4f of %d; a bond's swing / predicted (median) %.3f" % (
           a["open_drive"], a["open_linear"], a["touching"], a["swing_ratio"]))
 end = scan.response_grid(prefix + ".linear_end.dump", D, lin["id"])
-e = scan.against_end(grids["last"], lin, end, D)
-print("  the state near the end (t = %g s): largest move %.3g D; its linear response against "
-      "the last window %.6f, against the start's %.6f" % (end["step"] * dt, e["moved"], e["corr"],
-                                                          e["corr_states"]))
+e = scan.against_end(grids["last"], lin, end, D, ACCEL / (2 * math.pi * FREQ) ** 2)
+print("  the state near the end (t = %g s): largest move of an interior bead %.3g D (the wall's "
+      "amplitude %.2g D); its linear response against the last window %.6f, against the "
+      "start's %.6f" % (end["step"] * dt, e["moved"], e["amplitude"], e["corr"],
+                        e["corr_states"]))

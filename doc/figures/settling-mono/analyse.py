@@ -48,7 +48,9 @@ for name, path in (("no drive", os.path.join(NODRIVE, "nodrive_mono.ycourse")),
     k = int(np.argmin(np.abs(np.asarray(t) - 0.32)))
     print("%s at t = %.4f s: mean y displacement of the near quarter %.3g D, far quarter %.3g D, "
           "all %.3g D" % (name, t[k], near[k], far[k], whole[k]))
-grids = {name: scan.response_grid(path, D) for name, path in (
+# the settled states' beads placed by the start's IDs (the report's way)
+first = scan.response_grid(os.path.join(RUN, "linear_mono_256x256_g9.81.dump"), D)
+grids = {name: scan.response_grid(path, D, first["id"]) for name, path in (
     ("starting", os.path.join(RUN, "linear_mono_256x256_g9.81.dump")),
     ("end (0.62 s, driven)", os.path.join(RUN, "linear_end_mono_256x256_g9.81.dump")),
     ("static", STATIC))}
