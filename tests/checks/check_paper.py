@@ -209,6 +209,14 @@ def check_maps(out, scratch):
                           capture_output=True, text=True)
     assert proc.returncode == 1 and "ERROR: --from-maps: no mono and poly window maps of size " \
         "test" in proc.stderr, proc.stdout + proc.stderr
+    # --from-maps runs neither the drives nor what reads their restarts
+    proc = subprocess.run(["/usr/bin/python3", os.path.join(tools, "paper"), "full",
+                           "--from-maps", "--dry-run", "--out", os.path.join(scratch, "none")],
+                          capture_output=True, text=True)
+    planned = [ln.split()[0] for ln in proc.stdout.splitlines() if ln.startswith("  ")]
+    assert proc.returncode == 0 and planned, proc.stdout + proc.stderr
+    assert not [n for n in planned if n.startswith(("drive_", "linear_end_"))], planned
+    assert {"linear_mono_256x256_g9.81", "linear_poly_256x256_g9.81"} <= set(planned), planned
     # bench/drive-dt --maps: two map files compared as the bench compares runs
     meta, w = granwave_io.read_maps(os.path.join(scratch, "drive_mono.npz"))
     for cols in w.values():
