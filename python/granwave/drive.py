@@ -240,15 +240,16 @@ def peaks(amp, x, y, D):
     irregularity, the robust rms of ln(residual) (1.4826 x its median
     absolute value: a standing wave's nodes, where the residual of a zero
     amplitude is meaningless, do not dominate it; 0.57 for Rayleigh speckle);
-    the IPR of the raw amplitude."""
+    the IPR of the raw amplitude and of the residual (where it has one)."""
     a = interior(amp)
     # the linear response of a state whose beads are in flight, alone or as
     # a cluster without contact to the rest (the decks' mono drive near its
     # end: 579 surface beads), is 0 there: a residual of 0 (its ln, -inf, is
-    # far off) or, where the trend is 0 too, nan (no peak, and left out of
-    # the irregularity)
+    # far off) or, where the trend is 0, nan (nothing to measure against: no
+    # peak, and left out of the irregularity)
+    trend = local_trend(a)
     with np.errstate(divide="ignore", invalid="ignore"):
-        rho = a / local_trend(a)
+        rho = np.where(trend > 0, a / trend, np.nan)
     nr, nc = rho.shape
     i, j = checked_pairs(interior(x), interior(y), D)
     hot = ((rho > PEAK) & (a > np.median(a))).ravel()
@@ -267,7 +268,7 @@ def peaks(amp, x, y, D):
     with np.errstate(divide="ignore"):
         irregularity = float(1.4826 * np.nanmedian(np.abs(np.log(rho))))
     return dict(n_peaks=len(found), peaks=found, share=share / float(np.sum(a ** 2)),
-                irregularity=irregularity, ipr=ipr(a),
+                irregularity=irregularity, ipr=ipr(a), residual_ipr=ipr(rho[np.isfinite(rho)]),
                 isolated=int(hot.sum()) - sum(p["size"] for p in found))
 
 

@@ -298,11 +298,9 @@ def measures(g, D):
     """The localisation measures, the x phase's sharp shift and the
     detectors of one response grid."""
     p = drive.peaks(g["ax_amp"], g["x"], g["y"], D)
-    a = drive.interior(g["ax_amp"])
-    residual = a / drive.local_trend(a)
     verdict, why = drive.rule_localised(p)
     return dict(n_peaks=p["n_peaks"], peak_share=p["share"], irregularity=p["irregularity"],
-                ipr=p["ipr"], residual_ipr=drive.ipr(residual),
+                ipr=p["ipr"], residual_ipr=p["residual_ipr"],
                 far_near=drive.decline(g["ax_amp"])["far_near"], detectors=detectors(g),
                 localised=verdict == drive.AGREES, rule=why, phase=phase_shift(g, D))
 

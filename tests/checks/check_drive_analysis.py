@@ -108,6 +108,17 @@ verdict(drive.rule_irregular(ps), DISAGREES, "irregular: smooth trend, 2 % noise
 small = smooth.copy()
 small[30, NC - 2] = 0.3 * np.median(drive.interior(smooth))
 assert drive.peaks(grid(ax_amp=small)["ax_amp"], X, Y, D)["n_peaks"] == 0
+# a cluster in flight at the surface (a linear response of 0 there, the
+# decks' mono drive near its end), two of its beads touching each other and
+# moving: where the trend is 0 there is nothing to measure a residual
+# against, no peak, and the irregularity stays the field's
+flight = smooth.copy()
+flight[NR - 16:, 20:44] = 0
+flight[NR - 8, 31:33] = 2 * np.median(drive.interior(smooth))
+pf = drive.peaks(grid(ax_amp=flight)["ax_amp"], X, Y, D)
+print("a cluster in flight with two moving beads: %d peaks, irregularity %.3g" % (
+    pf["n_peaks"], pf["irregularity"]))
+assert pf["n_peaks"] == 0 and np.isfinite(pf["irregularity"]), pf
 speckle = TREND * np.abs(rng.standard_normal((NR, NC)) + 1j * rng.standard_normal((NR, NC)))
 pw = drive.peaks(grid(ax_amp=speckle)["ax_amp"], X, Y, D)
 print("white speckle: %d peaks, %d isolated beads above %g x trend, irregularity %.3g" % (
