@@ -18,14 +18,16 @@ table per damping), DIR/scan.json and DIR/scan_detectors.png,
 DIR/scan_localisation.png; the maps are DIR/maps/*.dump. A scan that was
 stopped continues: a map already in DIR made from the same restart, decks
 and binary (DIR/made.json) is not made again. Progress: one line per map
-with the time left.
+with the time left. A map that fails ends the scan with its log's end (the
+maps not started are not run); a value given twice is one map.
 
 Per map also where the linear response stops being the drive's
 (bond_swings): the fraction of the touching bonds that the response's
 oscillation of their overlap opens once a cycle at the decks' 0.5 g, and
 the drive (in g) at which 1 % and 10 % of them open. against_linear
-measures a drive's lock-in window against the linear response of its
-starting state so (tools/paper's report: its drives' linear references).
+measures a drive's lock-in window so against the linear response of its
+starting state, and against_end against that of the state near its end
+(tools/paper's report: its drives' linear references).
 
 --modes N adds the modal density: with the first damping's maps, the N
 normal modes nearest each frequency (compute linear/modes, the same frozen
@@ -43,7 +45,8 @@ import json
 import os
 import subprocess
 import time
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from itertools import islice
 
 import numpy as np
 
@@ -405,17 +408,26 @@ class Scan:
                                                               len(points) - len(todo),
                                                               self.outdir), flush=True)
         start = time.time()
+        # JOBS maps at a time, the next one started as one is made: the
+        # first failure ends the scan (the ones running finish; a rerun
+        # makes the rest)
+        waiting = iter(todo)
         with ThreadPoolExecutor(self.jobs) as pool:
-            futures = [pool.submit(self.make, d, f) for d, f in todo]
-            for k, fut in enumerate(as_completed(futures), 1):
-                dscale, name = fut.result()
-                self.made[name] = self.source_of(dscale)
-                with open(self.made_path + ".part", "w") as out:
-                    json.dump(self.made, out, indent=1)
-                os.replace(self.made_path + ".part", self.made_path)
-                spent = time.time() - start
-                print("  [%d/%d] %s  %.0f s, about %.0f s left" % (
-                    k, len(todo), name, spent, spent / k * (len(todo) - k)), flush=True)
+            running = {pool.submit(self.make, d, f) for d, f in islice(waiting, self.jobs)}
+            k = 0
+            while running:
+                finished, running = wait(running, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    dscale, name = fut.result()
+                    self.made[name] = self.source_of(dscale)
+                    with open(self.made_path + ".part", "w") as out:
+                        json.dump(self.made, out, indent=1)
+                    os.replace(self.made_path + ".part", self.made_path)
+                    k += 1
+                    spent = time.time() - start
+                    print("  [%d/%d] %s  %.0f s, about %.0f s left" % (
+                        k, len(todo), name, spent, spent / k * (len(todo) - k)), flush=True)
+                    running |= {pool.submit(self.make, d, f) for d, f in islice(waiting, 1)}
 
 
 def table(results, dscale):
@@ -605,6 +617,15 @@ def numbers(text):
     return [cli.positive(v) for v in text.split(",")]
 
 
+def distinct(values):
+    """values in their order without repeats, as their maps are named (%g):
+    one map, one row each"""
+    first = {}
+    for v in values:
+        first.setdefault("%g" % v, v)
+    return list(first.values())
+
+
 def main():
     ap = cli.parser(__doc__)
     ap.add_argument("restart", metavar="STATIC", help="a static equilibrium (in.static)")
@@ -643,7 +664,7 @@ def main():
         raise io.BadInput("%s: no such restart file (make one with inputs/in.static)"
                           % a.restart)
     D = io.inputs_params("in.params")["D"]
-    points = [(d, f) for d in a.damping for f in freqs]
+    points = [(d, f) for d in distinct(a.damping) for f in distinct(freqs)]
     scan = Scan(a.restart, a.out, a.lmp, a.jobs, a.modes, a.damping[0])
     try:
         scan.run(points)

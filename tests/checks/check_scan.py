@@ -388,6 +388,23 @@ def check_deck(tmp):
     assert [r["freq"] for r in rows] == [80.0, 300.0]
     assert "| 300 |" in open(os.path.join(tmp, "sc", "scan.md")).read()
     print("tools/scan: 2 maps made, then 0 made and 2 reused")
+    # a map that fails ends the scan at once: the maps after it are not run;
+    # a frequency given twice is one map
+    fake = os.path.join(tmp, "failing_lmp")
+    with open(fake, "w") as f:
+        f.write("#!/bin/sh\necho \"$*\" >> %s.calls\nexit 3\n" % fake)
+    os.chmod(fake, 0o755)
+    proc = subprocess.run([sys.executable, os.path.join(os.path.dirname(inputs), "tools", "scan"),
+                           os.path.join(tmp, "static.restart"), "--freqs", "50,60,60,70,80",
+                           "--jobs", "1", "--out", os.path.join(tmp, "sc_fail"), "--lmp", fake],
+                          capture_output=True, text=True)
+    calls = open(fake + ".calls").read().splitlines()
+    print("a failing map: exit %d, %d of 4 maps run; %s" % (
+        proc.returncode, len(calls), proc.stderr.strip().splitlines()[0]))
+    assert proc.returncode == 1 and len(calls) == 1, (proc.returncode, calls)
+    assert proc.stdout.startswith("scan: 4 maps, 4 to make"), proc.stdout
+    assert proc.stderr.startswith("ERROR: in.response at 50 Hz, damping x 1 failed (exit 3)"), \
+        proc.stderr
     # the modal density from the modes in.modes finds near the same frequency
     dc.run(os.path.join(inputs, "in.modes"), tmp, 1, inputs=inputs, freq=80, nmodes=4,
            out="m80", **{"in": "static.restart"})
