@@ -276,6 +276,16 @@ def _plain(o):
     return o
 
 
+def read_json(path, remedy):
+    """A JSON record (made.json, results.json); a BadInput that names it and
+    REMEDY if it is not JSON (a run stopped while writing it)."""
+    with open(path) as f:
+        try:
+            return json.load(f)
+        except ValueError as e:
+            raise BadInput("%s is not a JSON record (%s); %s" % (path, e, remedy))
+
+
 def write_json(path, res):
     """res as strict JSON (_plain): the results files of tools/paper,
     tools/scan and tools/packings."""

@@ -30,7 +30,7 @@ import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
-from .io import inputs_params 
+from .io import BadInput, inputs_params, read_json
 
 # The MPI launcher of the tools and benches (GRANWAVE_MPIRUN overrides it):
 # OpenMPI with its shared-memory eager limit at 64 KiB, so that the 18 KB
@@ -213,6 +213,10 @@ def tasks(size, drive=None):
     return list(out.values())
 
 
+# what to do with a record of runs (made.json) that is not JSON
+MADE_REMEDY = "remove it, and its runs are made again"
+
+
 def file_hash(path):
     h = hashlib.sha256()
     with open(path, "rb") as f:
@@ -271,10 +275,10 @@ class Runner:
                      % self.lmp)
         self.made_path = os.path.join(outdir, "made.json")
         try:
-            self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
-        except ValueError as e:
-            sys.exit("ERROR: %s is not the record of earlier runs (%s); remove it, and its runs "
-                     "are made again" % (self.made_path, e))
+            self.made = read_json(self.made_path, MADE_REMEDY) \
+                if os.path.exists(self.made_path) else {}
+        except BadInput as e:
+            sys.exit("ERROR: %s" % e)
         self.lock = threading.Lock()
         self.binary = file_hash(self.lmp)
 

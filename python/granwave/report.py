@@ -1,7 +1,6 @@
 """DIR/report.md: the paper's claims next to the numbers measured by the
 runs of python/granwave/pipeline.py in DIR, with the figures of python/granwave/figures.py, and
 DIR/results.json with the same numbers for tests."""
-import json
 import math
 import os
 import re
@@ -13,8 +12,9 @@ from . import analysis as an
 from . import drive as dr
 from . import figures as fg
 from .io import (BadInput, inputs_params, read_course, read_dump, read_front, read_local,
-                 read_maps, read_speed, read_timestep, write_json, write_maps)
-from .pipeline import DRIVE_VARS, G, LINEAR_VARS, POLY_P, drive_variables, linear_variables, scenes
+                 read_json, read_maps, read_speed, read_timestep, write_json, write_maps)
+from .pipeline import (DRIVE_VARS, G, LINEAR_VARS, MADE_REMEDY, POLY_P, drive_variables,
+                       linear_variables, scenes)
 from .scan import against_end, against_linear, linear_correlation, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
@@ -170,7 +170,7 @@ def drive_data(out, sc, key):
     bonds = dr.loaded_horizontal(read_local(os.path.join(out, sc[key] + ".network"))) \
         if same else np.zeros((0, 2), int)
     meta["network"] = bool(same)
-    made = json.load(open(os.path.join(out, "made.json"))).get(name, {})
+    made = made_record(out).get(name, {})
     meta["run"] = dict(wall=made.get("wall", float("nan")), np=made.get("np", 0))
     if "made_from" in made:
         # the report's drive settings are those the drive ran with, and a
@@ -196,11 +196,17 @@ def check_settings(name, made, asked, keys, deck):
                 "without --drive %s" % k if got is None else "--drive %s=%s" % (k, got)))
 
 
+def made_record(out):
+    """out's record of its runs (made.json)."""
+    return read_json(os.path.join(out, "made.json"), MADE_REMEDY)
+
+
 def linear_reference(out, sc, key, start=None):
     """The linear response of a drive's starting state (pipeline's linear
     task: in.response at the drive's settings) on the lattice grid, or,
     given that one as start, of the state near its end (its last restart,
-    the last chunk's start) on start's grid; None where out has none; a
+    written at in.drive's last stop before the end, a chunk's or a window's
+    end) on start's grid; None where out has none; a
     BadInput if it has no record, was made with other settings than the
     drive's, did not finish, or started from another state than the
     drive's record did (near the end: of another run of the drive)."""
@@ -209,7 +215,7 @@ def linear_reference(out, sc, key, start=None):
     path = os.path.join(out, name + ".dump")
     if not os.path.exists(path):
         return None
-    made = json.load(open(os.path.join(out, "made.json")))
+    made = made_record(out)
     if "made_from" not in made.get(name, {}):
         raise BadInput("%s: no record in %s; tools/paper %s --out %s remakes it" % (
             path, os.path.join(out, "made.json"), sc["size"], out))
@@ -734,7 +740,7 @@ def write(out, size, maps=False, drive=None):
     sc = scenes(size, drive)
     res = {}
     figs = pulses(out, sc, res) + drives(out, size, sc, res, maps)
-    timings = json.load(open(os.path.join(out, "made.json")))
+    timings = made_record(out)
     for key in ("drive_mono", "drive_poly"):      # drives read from their map files
         run = res[key]["run"]
         timings.setdefault(run["name"], dict(wall=run["wall"], np=run["np"]))
@@ -758,10 +764,7 @@ def verdict_matrix(size, dirs):
         path = os.path.join(d, "results.json")
         if not os.path.exists(path):
             raise BadInput("%s: no results.json (tools/paper SIZE --out %s makes it)" % (d, d))
-        try:
-            res = json.load(open(path))
-        except ValueError as e:
-            raise BadInput("%s: not a results.json (%s)" % (path, e))
+        res = read_json(path, "tools/paper %s --report-only --out %s redraws it" % (size, d))
         if "sec4" not in res:
             raise BadInput("%s: no Sec. IV verdicts (a report before they were recorded: "
                            "tools/paper %s --report-only --out %s redraws it)" % (path, size, d))

@@ -361,7 +361,8 @@ class Scan:
         self.nmodes, self.modes_dscale = nmodes, modes_dscale
         os.makedirs(os.path.join(outdir, "maps"), exist_ok=True)
         self.made_path = os.path.join(outdir, "made.json")
-        self.made = json.load(open(self.made_path)) if os.path.exists(self.made_path) else {}
+        self.made = io.read_json(self.made_path, pipeline.MADE_REMEDY) \
+            if os.path.exists(self.made_path) else {}
         # what every map is made from
         self.source = dict(restart=pipeline.file_hash(restart), binary=pipeline.file_hash(lmp),
                            decks={d: pipeline.file_hash(os.path.join(INPUTS, d))

@@ -29,12 +29,20 @@ with tempfile.TemporaryDirectory() as tmp:
     corrupt = os.path.join(tmp, "corrupt")
     os.makedirs(corrupt)
     open(os.path.join(corrupt, "made.json"), "w").write("{bad")
+    open(os.path.join(corrupt, "results.json"), "w").write("{bad")
     cases = [
         (["paper", "test", "--interval", "0"], 2, "--interval: 0 must be a finite number > 0"),
         (["paper", "test", "--out", afile], 1, "cannot create the output directory %s" % afile),
         (["paper", "test", "--lmp", tmp], 1, "%s is not an executable" % tmp),
         (["paper", "test", "--out", corrupt, "--lmp", stub], 1,
-         "made.json is not the record of earlier runs"),
+         "made.json is not a JSON record (Expecting property name enclosed in double quotes: "
+         "line 1 column 2 (char 1)); remove it, and its runs are made again"),
+        (["scan", afile, "--out", corrupt, "--lmp", stub], 1,
+         "made.json is not a JSON record (Expecting"),
+        (["paper", "test", "--matrix", corrupt, corrupt], 1,
+         "results.json is not a JSON record (Expecting property name enclosed in double "
+         "quotes: line 1 column 2 (char 1)); tools/paper test --report-only --out %s redraws it"
+         % corrupt),
         (["paper", "test", "--out", os.path.join(tmp, "fails"), "--lmp", stub], 1,
          "_16x8_g9.81 failed (exit 1), see"),
         (["packings", "--np", "0"], 2, "--np: 0 must be at least 1"),
