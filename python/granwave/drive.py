@@ -127,11 +127,6 @@ def lattice_steps(nrows, ncols, steps=1, first_row=FIRST_ROW):
     return np.concatenate(ii), np.concatenate(jj)
 
 
-def neighbour_pairs(nrows, ncols, first_row=FIRST_ROW):
-    """Every pair of lattice neighbours: lattice_steps(..., 1, first_row)."""
-    return lattice_steps(nrows, ncols, 1, first_row)
-
-
 def checked_pairs(x, y, D, steps=1, first_row=FIRST_ROW):
     """lattice_steps of the grid with positions x, y (m; an interior grid, or
     a full one with first_row 0), after checking that every pair is `steps`

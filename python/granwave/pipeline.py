@@ -192,8 +192,8 @@ def tasks(size, drive=None):
                                 **{"in": pack + ".eq"}))
         # the linear response of the drive's starting state at its frequency,
         # acceleration and damping (compute linear/response, seconds), and of
-        # the state near its end (its last restart, at the start of in.drive's
-        # last chunk): what the state's own change does to the response,
+        # the state near its end (its last restart, written at in.drive's last
+        # stop before the end): what the state's own change does to the response,
         # apart from the drive's nonlinearity
         for lin, deps, start in ((linear_name(pack), [pack], pack + ".eq"),
                                  (linear_name(pack, True), [name], name + ".restart")):

@@ -15,7 +15,7 @@ from .io import (BadInput, inputs_params, read_course, read_dump, read_front, re
                  read_json, read_maps, read_speed, read_timestep, write_json, write_maps)
 from .pipeline import (DRIVE_VARS, G, LINEAR_VARS, MADE_REMEDY, POLY_P, drive_variables,
                        linear_variables, scenes)
-from .scan import against_end, against_linear, linear_correlation, response_grid
+from .scan import NEAR, against_end, against_linear, linear_correlation, response_grid
 
 D = inputs_params("in.params")["D"]           # bead diameter (m)
 
@@ -339,7 +339,7 @@ def drives(out, size, sc, res, maps=False):
             if lin_end is not None:
                 res["drive_" + key]["linear"]["end"] = dict(
                     against_end(w["last"], lin, lin_end, D,
-                                sc["accel"] / (2 * math.pi * sc["freq"]) ** 2),
+                                sc["accel"] / (2 * math.pi * sc["freq"]) ** 2, sc["freq"]),
                     t=lin_end["step"] * float(meta["dt"]))
         label = "%s, %d x %d, cycles %d-%d of %d at %g Hz" % (
             title, sc["DNX"], sc["DNY"], round((w["last"]["time"]) * sc["freq"]) - cycles,
@@ -574,23 +574,24 @@ def drive_rows(res, sc):
 
 
 def linear_rows(res, sc):
-    """The drives against the linear response of their starting states."""
+    """The drives against the linear response of their starting states and
+    of the states near their ends."""
     rows = ["### The drives against the linear response of their starting states", ""]
     lm, lp = (res["drive_%s" % k].get("linear") for k in ("mono", "poly"))
     if lm is None or lp is None:
         return rows + ["Not computed: tools/paper %s --out DIR (without --report-only) runs the "
-                       "two responses (compute linear/response, seconds)." % sc["size"], ""]
+                       "responses (compute linear/response, seconds)." % sc["size"], ""]
     rows += ["compute linear/response (inputs/in.response) of the equilibrated state each "
              "drive starts from, at the drive's frequency, acceleration and damping, against "
              "the drive's last window (the correlation also against the early one, which ends "
              "at half the drive); a bond opens where its oscillation (the drive's first "
              "harmonic) reaches its static overlap. The response of the state near each "
-             "drive's end (its last restart, at the start of in.drive's last chunk) tells the "
+             "drive's end (its last restart, at in.drive's last stop before the end) tells the "
              "packing's own change (settling) from the drive's nonlinearity: a drive that "
              "follows its changed state correlates with that state's response. The restart is "
-             "a snapshot, its beads displaced by their oscillation there (about the wall's "
+             "a snapshot, each bead displaced by its oscillation there (up to about its "
              "amplitude), so it tells the state's own change only where the move is well "
-             "above that amplitude.", "",
+             "above the largest amplitude of an interior bead in the last window.", "",
              "| | mono | poly |", "|---|---|---|"]
     for label, fmt in (
             ("complex correlation of the x maps (interior; 1: the same map): last window "
@@ -603,11 +604,11 @@ def linear_rows(res, sc):
             ("a bond's swing in the drive over the linear prediction (median)",
              lambda d: _f(d["swing_ratio"], 3)),
             ("the bonds the linear response opens: median distance to its nearest x peak, "
-             "theirs / all touching bonds' (share within 5 D)", _near_text),
+             "theirs / all touching bonds' (share within %g D)" % NEAR, _near_text),
             ("the state near the drive's end (its last restart): time; largest move of an "
-             "interior bead from the start (the drive's wall amplitude); correlation of its "
-             "linear response with the last window / with the start's linear response; its x "
-             "peaks", _end_text)):
+             "interior bead from the start (the largest displacement amplitude of an interior "
+             "bead in the last window); correlation of its linear response with the last "
+             "window / with the start's linear response; its x peaks", _end_text)):
         rows.append("| %s | %s | %s |" % (label, fmt(lm), fmt(lp)))
     return rows + [""]
 
@@ -617,7 +618,7 @@ def _end_text(d):
     if e is None:
         return "not computed"
     return "t = %s s; %s D (%s D); %s / %s; %d peaks" % (
-        _f(e["t"], 4), _f(e["moved"], 3), _f(e["amplitude"], 2), _f(e["corr"], 4),
+        _f(e["t"], 4), _f(e["moved"], 3), _f(e["swing"], 2), _f(e["corr"], 4),
         _f(e["corr_states"], 4), e["peaks"])
 
 

@@ -121,9 +121,20 @@ def detectors(g):
     return out
 
 
+# a bond "near" a peak: its first bead within NEAR D of the peak's centre
+NEAR = 5
+
+
+def wall_amplitude(g):
+    """The driven wall's acceleration amplitude |a_x| of a response grid or
+    drive window (m/s^2): the median over its column 0."""
+    return float(np.median(g["ax_amp"][:, 0]))
+
+
 def bond_swings(g, freq, D):
     """Per lattice bond of a response grid's whole grid (walls and bottom row
-    included): the atom IDs (id1, id2), the static overlap (d_i + d_j)/2 -
+    included): the atom IDs (id1, id2) and the flat grid index of the first
+    bead (first), the static overlap (d_i + d_j)/2 -
     |r_j - r_i| of the map's positions (m; negative: a gap), the response's
     amplitude of its oscillation (m) and the wall acceleration (m/s^2) at
     which that amplitude reaches the overlap or the gap ("at": the bond
@@ -137,10 +148,10 @@ def bond_swings(g, freq, D):
     w2 = (2 * np.pi * freq) ** 2
     ux = -(g["ax_amp"] * np.exp(1j * g["ax_phase"])).ravel() / w2
     uy = -(g["ay_amp"] * np.exp(1j * g["ay_phase"])).ravel() / w2
-    out = dict(id1=g["id"].ravel()[i], id2=g["id"].ravel()[j],
+    out = dict(id1=g["id"].ravel()[i], id2=g["id"].ravel()[j], first=i,
                overlap=0.5 * (dia[i] + dia[j]) - dist,
                swing=np.abs((dx * (ux[j] - ux[i]) + dy * (uy[j] - uy[i])) / dist))
-    wall = float(np.median(g["ax_amp"][:, 0]))
+    wall = wall_amplitude(g)
     with np.errstate(divide="ignore"):
         out["at"] = np.where(out["swing"] > 0, wall * np.abs(out["overlap"]) / out["swing"],
                              np.inf)
@@ -157,8 +168,10 @@ def linear_correlation(g, lin, D, within=1e-3):
     response lin over the interior (1: the same map up to one complex
     factor); a BadInput unless both grids hold the same beads where the
     drive started: the same IDs and diameters (to 1e-6) at the same
-    positions (to within D; the packings of one size share their IDs, so
-    the IDs alone do not tell another packing or state)."""
+    positions (to within WITHIN D; the packings of one size share their
+    IDs, so the IDs alone do not tell another packing or state). WITHIN inf
+    checks no positions: a state near the drive's end, where the drive
+    took its beads (the refusal then names the end state)."""
     same = g["id"].shape == lin["id"].shape and (g["id"] == lin["id"]).all() and \
         np.allclose(g["diameter"], lin["diameter"], rtol=1e-6, atol=0) and \
         largest_move(g, lin) < within * D
@@ -170,24 +183,28 @@ def linear_correlation(g, lin, D, within=1e-3):
     return drive.complex_correlation(complex_x(lin), complex_x(g))
 
 
-def against_end(g, lin, lin_end, D, amplitude):
-    """A drive's last window g against the linear response lin_end of a
-    state near the drive's end (its last restart), beside lin of its start:
-    lin_end's complex correlation with g and with lin, the largest move of
-    an interior bead between the two states and the drive's displacement
-    amplitude at the wall (both in D), and lin_end's x peaks (on the lattice
-    of the start). The restart is a snapshot: its beads are where their
-    oscillation has them at that step (at most about the wall's amplitude
-    from their mean), so the move is the packing's own change, and lin_end
-    the response of its changed state, only where the move is well above
-    the amplitude. A drive that follows its state's change (a settling
-    packing) correlates with lin_end where it does not with lin; a BadInput
-    unless lin_end holds the same beads (IDs and diameters: any positions,
-    where the drive took them; a surface bead may hop by a diameter)."""
+def against_end(g, lin, lin_end, D, amplitude, freq):
+    """A drive's last window g (at freq) against the linear response lin_end
+    of a state near the drive's end (its last restart), beside lin of its
+    start: lin_end's complex correlation with g and with lin, the largest
+    move of an interior bead between the two states, the largest
+    displacement amplitude of an interior bead in g (its first harmonic,
+    swing) and the drive's at the wall (amplitude, given; all in D), and
+    lin_end's x peaks (on the lattice of the start). The restart is a
+    snapshot: its beads are where their oscillation has them at that step,
+    each up to about its own amplitude from its mean, so the move is the
+    packing's own change, and lin_end the response of its changed state,
+    only where the move is well above the swing. A drive that follows its
+    state's change (a settling packing) correlates with lin_end where it
+    does not with lin; a BadInput unless lin_end holds the same beads (IDs
+    and diameters: any positions, where the drive took them; a surface bead
+    may hop by a diameter)."""
+    inner = drive.interior(np.hypot(g["ax_amp"], g["ay_amp"]))
     return dict(corr=linear_correlation(g, lin_end, D, within=np.inf),
                 corr_states=drive.complex_correlation(complex_x(lin), complex_x(lin_end)),
                 moved=largest_move({k: drive.interior(lin[k]) for k in "xy"},
                                    {k: drive.interior(lin_end[k]) for k in "xy"}) / D,
+                swing=float(inner.max()) / (2 * np.pi * freq) ** 2 / D,
                 amplitude=amplitude / D,
                 # on the lattice of the drive's start, as the drive's windows
                 peaks=drive.peaks(lin_end["ax_amp"], lin["x"], lin["y"], D)["n_peaks"])
@@ -213,32 +230,35 @@ def against_linear(g, lin, freq, D, accel=None):
     peaks_lin = drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D)
     overlap = bl["overlap"]
     touching = overlap > 0
-    wall, wall_lin = (float(np.median(m["ax_amp"][:, 0])) for m in (g, lin))
+    # a touching bond the linear response does not swing (in a cluster with
+    # no contact to the rest) has no ratio
+    swinging = touching & (bl["swing"] > 0)
+    wall, wall_lin = wall_amplitude(g), wall_amplitude(lin)
     out = dict(corr=corr, peaks_drive=drive.peaks(g["ax_amp"], g["x"], g["y"], D)["n_peaks"],
                peaks_linear=peaks_lin["n_peaks"],
-               open_drive=float(np.mean(bd["swing"][touching] >= overlap[touching])),
+               open_drive=float(np.mean(bd["swing"][touching] > overlap[touching])),
                open_linear=float(np.mean(bl["at"][touching] < wall)),
-               swing_ratio=float(np.median(bd["swing"][touching] /
-                                           (bl["swing"][touching] * wall / wall_lin))),
+               swing_ratio=float(np.median(bd["swing"][swinging] /
+                                           (bl["swing"][swinging] * wall / wall_lin))),
                touching=int(touching.sum()))
     if accel is not None:
-        out["near_peaks"] = _opening_near(lin, bl, peaks_lin, accel, D, 5)
+        out["near_peaks"] = _opening_near(lin, bl, peaks_lin, accel, D)
     return out
 
 
-def opening_near_peaks(lin, accel, freq, D, near=5):
+def opening_near_peaks(lin, accel, freq, D):
     """Where the bonds that the linear response lin opens at the wall
     acceleration accel lie against its x peaks (Sec. IV's measure): the
     number of such touching bonds, the median distance (in D) of their
-    first bead from the nearest peak and the fraction within near D of one,
+    first bead from the nearest peak and the fraction within NEAR D of one,
     beside the same for all touching bonds (nan without peaks or opening
     bonds): opening bonds gathered at the peaks mean the drive's
     nonlinearity strikes the localised features first."""
     return _opening_near(lin, bond_swings(lin, freq, D),
-                         drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D), accel, D, near)
+                         drive.peaks(lin["ax_amp"], lin["x"], lin["y"], D), accel, D)
 
 
-def _opening_near(lin, b, p, accel, D, near):
+def _opening_near(lin, b, p, accel, D):
     """opening_near_peaks from lin's bond_swings b and x peaks p."""
     touching = b["overlap"] > 0
     opens = touching & (b["at"] < accel)
@@ -247,16 +267,15 @@ def _opening_near(lin, b, p, accel, D, near):
     if not centres or not opens.any():
         return dict(out, median_open=float("nan"), median_all=float("nan"),
                     near_open=float("nan"), near_all=float("nan"))
-    where = {int(i): k for k, i in enumerate(lin["id"].ravel())}
-    first = np.array([where[int(i)] for i in b["id1"]])
+    first = b["first"]
     px = np.array([lin["x"][rc] for rc in centres])
     py = np.array([lin["y"][rc] for rc in centres])
     dist = np.min(np.hypot(lin["x"].ravel()[first][:, None] - px,
                            lin["y"].ravel()[first][:, None] - py), axis=1) / D
     return dict(out, median_open=float(np.median(dist[opens])),
                 median_all=float(np.median(dist[touching])),
-                near_open=float(np.mean(dist[opens] < near)),
-                near_all=float(np.mean(dist[touching] < near)))
+                near_open=float(np.mean(dist[opens] < NEAR)),
+                near_all=float(np.mean(dist[touching] < NEAR)))
 
 
 def bond_changes(g, freq, D):
@@ -336,7 +355,7 @@ def rearranged(g, h):
         raise io.BadInput("the maps compared have %s and %s interior beads: not the same "
                           "lattice" % (a.shape, b.shape))
     ok = (np.abs(a) > 0) & (np.abs(b) > 0)
-    change = np.median(np.abs(np.log(np.abs(b[ok]) / np.abs(a[ok]))))
+    change = np.median(np.abs(np.log(np.abs(b[ok]) / np.abs(a[ok])))) if ok.any() else np.nan
     return dict(correlation=drive.complex_correlation(a, b), median_log_change=float(change))
 
 

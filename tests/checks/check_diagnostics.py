@@ -29,7 +29,7 @@ def read_local(path):
 
 
 def check_front():
-    nx, D, A, dt, every = 64, 1e-3, 0.01, 5e-7, 10
+    nx, D, A, dt = 64, 1e-3, 0.01, 5e-7
     fronts = {}
     for lead in (0, 0.5):
         speeds = []

@@ -307,7 +307,9 @@ def check_drive_settings(out, scratch):
                   key, end["t"], step, end["moved"], dmax / 1e-3, end["amplitude"], end))
         assert step == 77500 and 0 < end["moved"] <= dmax / 1e-3 * (1 + 1e-4), end
         assert abs(end["amplitude"] - 9.81 / (2 * math.pi * 100) ** 2 / 1e-3) < 1e-12, end
-        assert 0 < end["corr_states"] < 1, end
+        # the state moved (settling, and its contacts clap at 1 g): another response
+        assert end["corr_states"] < 1 - 1e-6, end
+        assert 0 < end["swing"], end
     assert "### The drives against the linear response of their starting states" in report
     made = json.load(open(os.path.join(other, "made.json")))
     lin, lin_end = "linear_mono_16x8_g9.81", "linear_end_mono_16x8_g9.81"

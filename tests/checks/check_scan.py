@@ -29,8 +29,9 @@ at 3 x the acceleration where 10 % open, only bonds predicted to open do;
 a drive from the static state is its linear response at 1e-5 g
 (scan.against_linear) and not at 0.5 g; the state of its last restart
 (scan.against_end, in.response on the drive's restart) is the start
-displaced by the oscillation, at most about the wall's amplitude, at 0.5 g
-with another response.
+displaced by the oscillation, each bead at most about its own amplitude
+(within 1.5 x the largest interior amplitude), at 0.5 g with another
+response; a map that fails ends tools/scan at once.
 
 usage: check_scan.py INPUTS_DIR   (GRANWAVE_LMP, GRANWAVE_MPIRUN as deckcheck)"""
 import json
@@ -228,7 +229,7 @@ def check_bonds_in_time(tmp):
     b, changes = scan.bond_swings(g, F, D), scan.bond_changes(g, F, D)
     key = {(min(i, j), max(i, j)): k for k, (i, j) in
            enumerate(zip(b["id1"].astype(int), b["id2"].astype(int)))}
-    wall = float(np.median(g["ax_amp"][:, 0]))
+    wall = scan.wall_amplitude(g)
     touching = b["overlap"] > 0
     for A in (0.5 * changes["first_change"], 3 * changes["open_10pct"]):
         out = os.path.join(tmp, "swing%g" % A)
@@ -284,12 +285,15 @@ def check_against_linear(tmp):
     # the end state's reference: the same state is correlation 1, moved 0;
     # a state moved by 2 D is compared (beads hop), one of other diameters
     # (another packing) is not
-    e = scan.against_end(lin, lin, lin, D, 0.0)
+    e = scan.against_end(lin, lin, lin, D, 0.0, F)
     assert abs(e["corr"] - 1) < 1e-12 and abs(e["corr_states"] - 1) < 1e-12 and e["moved"] == 0
-    assert abs(scan.against_end(lin, lin, dict(lin, y=lin["y"] + 2 * D), D, 0.0)["moved"] - 2) \
-        < 1e-9
+    hop = scan.against_end(lin, lin, dict(lin, y=lin["y"] + 2 * D), D, 0.0, F)
+    assert abs(hop["moved"] - 2) < 1e-9, hop
+    # the swing is the largest interior |a|/omega^2 of the window (here the response's)
+    inner = np.hypot(lin["ax_amp"], lin["ay_amp"])[1:, 1:-1]
+    assert e["swing"] == inner.max() / (2 * np.pi * F) ** 2 / D > 0, e
     try:
-        scan.against_end(lin, lin, dict(lin, diameter=lin["diameter"] * 1.01), D, 0.0)
+        scan.against_end(lin, lin, dict(lin, diameter=lin["diameter"] * 1.01), D, 0.0, F)
         raise AssertionError("an end state of other diameters was compared")
     except io.BadInput as e:
         assert "not the drive's end state" in str(e), e
@@ -318,7 +322,7 @@ def check_against_linear(tmp):
                out=out + "_end.dump", **{"in": out + ".restart"})
         end = os.path.join(tmp, out + "_end.dump")
         e = scan.against_end(g, lin, scan.response_grid(end, D), D,
-                             accel / (2 * np.pi * F) ** 2)
+                             accel / (2 * np.pi * F) ** 2, F)
         print("  its end state: %s" % e)
         # placed by the start's IDs (for beads that left their sites): the same
         # grid here; the IDs of other beads are refused
@@ -331,9 +335,10 @@ def check_against_linear(tmp):
             assert "other beads than the drive's" in str(err), err
         # from the static state nothing settles: the last restart (1.5625
         # cycles per chunk, mid-cycle) holds the beads where their oscillation
-        # has them, the interior at most about the wall's amplitude from the
-        # start (2.6e-7 D against 1.6e-7 D; 0.0029 D against 0.008 D measured)
-        assert e["moved"] < 3 * e["amplitude"], e
+        # has them, each at most about its amplitude from the start (the
+        # first harmonic's; the rest of the start-up and the harmonics add a
+        # little: within 1.5 x the largest interior amplitude)
+        assert e["moved"] < 1.5 * e["swing"], e
         if accel < 1e-3:
             assert abs(e["corr_states"] - 1) < 1e-5 and abs(e["corr"] - 1) < 1e-5, e
         else:
@@ -429,7 +434,10 @@ def check_deck(tmp):
         ["%.9f / %.3g" % (r["correlation"], r["median_log_change"]) for r in jittered]))
     assert len(itself) == len(jittered) == 2
     assert all(abs(r["correlation"] - 1) < 1e-12 and r["median_log_change"] == 0 for r in itself)
-    assert all(0 < r["correlation"] <= 1 + 1e-12 for r in jittered)
+    # slight: the maps stay alike (1e-8 m: 1 - 4e-16 measured), but a bead's
+    # amplitude changes (by 8e-9 and 5e-8 of itself measured)
+    assert all(0.9 < r["correlation"] <= 1 + 1e-12 and r["median_log_change"] > 1e-10
+               for r in jittered), jittered
 
     # Y scaled: the response at f of Y is the response at 2 f of 8 Y with the
     # damping rates doubled (the accelerations, at the same 0.5 g drive)

@@ -15,8 +15,6 @@ import re
 import sys
 import tempfile
 
-import numpy as np
-
 import deckcheck as dc
 
 inputs = sys.argv[1]

@@ -54,8 +54,9 @@ print("  last window against the linear response: touching bonds opening every c
       "%.4f, predicted %.4f of %d; a bond's swing / predicted (median) %.3f" % (
           a["open_drive"], a["open_linear"], a["touching"], a["swing_ratio"]))
 end = scan.response_grid(prefix + ".linear_end.dump", D, lin["id"])
-e = scan.against_end(grids["last"], lin, end, D, ACCEL / (2 * math.pi * FREQ) ** 2)
-print("  the state near the end (t = %g s): largest move of an interior bead %.3g D (the wall's "
-      "amplitude %.2g D); its linear response against the last window %.6f, against the "
-      "start's %.6f" % (end["step"] * dt, e["moved"], e["amplitude"], e["corr"],
-                        e["corr_states"]))
+e = scan.against_end(grids["last"], lin, end, D, ACCEL / (2 * math.pi * FREQ) ** 2, FREQ)
+print("  the state near the end (t = %g s): largest move of an interior bead %.3g D (the "
+      "largest amplitude of an interior bead %.2g D, the wall's %.2g D); its linear response "
+      "against the last window %.6f, against the start's %.6f" % (
+          end["step"] * dt, e["moved"], e["swing"], e["amplitude"], e["corr"],
+          e["corr_states"]))

@@ -54,11 +54,12 @@ for name, accel in (("drive_poly_d0.01", 4.905), ("disc/drive_poly_1e-3g", 0.009
               n["opening"], accel / 9.81, n["median_open"], n["median_all"], n["near_open"],
               n["near_all"]))
     end = scan.response_grid(prefix + ".linear_end.dump", D, lin["id"])
-    e = scan.against_end(grids["last"], lin, end, D, accel / (2 * np.pi * FREQ) ** 2)
+    e = scan.against_end(grids["last"], lin, end, D, accel / (2 * np.pi * FREQ) ** 2, FREQ)
     print("  the state near the end (t = %g s): largest move of an interior bead %.3g D (the "
-          "wall's amplitude %.2g D); its linear response against the last window %.4f, against "
-          "the start's %.4f; %d x peaks" % (end["step"] * dt, e["moved"], e["amplitude"],
-                                             e["corr"], e["corr_states"], e["peaks"]))
+          "largest amplitude of an interior bead %.2g D, the wall's %.2g D); its linear "
+          "response against the last window %.4f, against the start's %.4f; %d x peaks" % (
+              end["step"] * dt, e["moved"], e["swing"], e["amplitude"], e["corr"],
+              e["corr_states"], e["peaks"]))
 # the full run's poly drive (decks' damping), from the committed maps
 w, course, bonds, meta = report.load_maps(os.path.join(ROOT, "doc", "figures", "full", "maps",
                                                        "drive_poly.npz"))
