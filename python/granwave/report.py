@@ -201,36 +201,54 @@ def made_record(out):
     return read_json(os.path.join(out, "made.json"), MADE_REMEDY)
 
 
-def linear_reference(out, sc, key, start=None):
-    """The linear response of a drive's starting state (pipeline's linear
-    task: in.response at the drive's settings) on the lattice grid, or,
-    given that one as start, of the state near its end (its last restart,
-    written at in.drive's last stop before the end, a chunk's or a window's
-    end) on start's grid; None where out has none; a
-    BadInput if it has no record, was made with other settings than the
-    drive's, did not finish, or started from another state than the
-    drive's record did (near the end: of another run of the drive)."""
-    end = start is not None
-    name = sc[("linear_end_" if end else "linear_") + key]
+def _linear_record(out, sc, name):
+    """The dump and the deps of out's linear response task NAME, (None,
+    None) where out has none; a BadInput if it has no record, was made with
+    other settings than the drive's or did not finish."""
     path = os.path.join(out, name + ".dump")
     if not os.path.exists(path):
-        return None
+        return None, None
     made = made_record(out)
     if "made_from" not in made.get(name, {}):
         raise BadInput("%s: no record in %s; tools/paper %s --out %s remakes it" % (
             path, os.path.join(out, "made.json"), sc["size"], out))
     check_settings(name, made[name], linear_variables(sc["drive"]), LINEAR_VARS, "in.response")
-    drive = sc["drive_" + key]
-    deps = made[name]["made_from"]["deps"]
-    if end:
-        other = deps != {drive: made.get(drive, {}).get("stamp")}
-    else:
-        drive_rec = made.get(drive, {}).get("made_from")
-        other = drive_rec and drive_rec["deps"] != deps
-    if other:
-        raise BadInput("%s started from another state than %s (made.json); tools/paper %s "
-                       "--out %s remakes it" % (name, drive, sc["size"], out))
-    return response_grid(path, D, start["id"] if end else None)
+    return path, made[name]["made_from"]["deps"]
+
+
+def _other_state(name, drive, sc, out):
+    return BadInput("%s started from another state than %s (made.json); tools/paper %s --out %s "
+                    "remakes it" % (name, drive, sc["size"], out))
+
+
+def linear_start(out, sc, key):
+    """The linear response of a drive's starting state (pipeline's linear
+    task: in.response at the drive's settings) on the lattice grid; None
+    where out has none; a BadInput as _linear_record's, or if it started
+    from another state than the drive's record did."""
+    name, drive = sc["linear_" + key], sc["drive_" + key]
+    path, deps = _linear_record(out, sc, name)
+    if path is None:
+        return None
+    drive_rec = made_record(out).get(drive, {}).get("made_from")
+    if drive_rec and drive_rec["deps"] != deps:
+        raise _other_state(name, drive, sc, out)
+    return response_grid(path, D)
+
+
+def linear_end(out, sc, key, start):
+    """The linear response of the state near a drive's end (its last
+    restart, written at in.drive's last stop before the end, a chunk's or a
+    window's end) on the grid of start (linear_start's); None where out has
+    none; a BadInput as _linear_record's, or if it was made from another
+    run of the drive."""
+    name, drive = sc["linear_end_" + key], sc["drive_" + key]
+    path, deps = _linear_record(out, sc, name)
+    if path is None:
+        return None
+    if deps != {drive: made_record(out).get(drive, {}).get("stamp")}:
+        raise _other_state(name, drive, sc, out)
+    return response_grid(path, D, start["id"])
 
 
 def save_maps(path, windows, course, bonds, meta):
@@ -330,12 +348,12 @@ def drives(out, size, sc, res, maps=False):
         res["drive_" + key] = dict(drive_numbers(w, course, bonds, D, sc["freq"], sc["accel"]),
                                    window_cycles=cycles, network=meta["network"],
                                    run=dict(meta["run"], name=name), dt=float(meta["dt"]))
-        lin = linear_reference(out, sc, key)
+        lin = linear_start(out, sc, key)
         if lin is not None:
             res["drive_" + key]["linear"] = dict(
                 against_linear(w["last"], lin, sc["freq"], D, sc["accel"]),
                 corr_early=linear_correlation(w["early"], lin, D))
-            lin_end = linear_reference(out, sc, key, lin)
+            lin_end = linear_end(out, sc, key, lin)
             if lin_end is not None:
                 res["drive_" + key]["linear"]["end"] = dict(
                     against_end(w["last"], lin, lin_end, D,
