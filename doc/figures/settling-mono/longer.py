@@ -8,12 +8,22 @@ there, so that by Sec. IV's rule the peaks of the last window (1.2-1.28 s)
 no longer "still change" against those of the window ending at 0.64 s
 (at least half of them within 2 beads of one), the state is nearer the
 static one than at 0.64 s, and the window correlates better with the
-static state's linear response than the window ending at 0.64 s does.
-The window ending at 0.64 s is the pipeline's last one, from the same
-state on the same ranks, but in.drive splits the longer run into chunks at
-other steps: the numbers that differ are shown with their largest
-difference.
-usage: longer.py LONGER_DIR RUN_DIR STATIC_RESPONSE"""
+static state's linear response than the window ending at 0.64 s does
+(longer.txt). The window ending at 0.64 s is the pipeline's last one,
+from the same state on the same ranks, but in.drive splits the longer run
+into chunks at other steps: the numbers that differ are shown with their
+largest difference.
+The same measures of the pipeline's drive over the paper's 2.56 s
+(out/paper-full-f700-d0.1-a0.01g-2.56s, measured after its report, not
+predicted), whose early window ends at 1.28 s where the run above ends:
+longer256.txt.
+usage: longer.py PREFIX SHORTER STATIC_RESPONSE
+  PREFIX: the drive's window dumps without .dump (LONGER/drive_mono_f700,
+  or RUN_2.56s/drive_mono_256x256_g9.81); SHORTER: the last window of the
+  shorter run, which ends where PREFIX's early one does
+  (RUN/drive_mono_256x256_g9.81.dump, or LONGER/drive_mono_f700.dump);
+  STATIC_RESPONSE: in.response at the drive's settings on in.static's
+  equilibrium of the same state"""
 import os
 import sys
 
@@ -23,11 +33,10 @@ import numpy as np  # noqa: E402
 from granwave import drive as dr, io, report, scan  # noqa: E402
 
 D, NX = 1e-3, 256
-LONGER, RUN, STATIC = sys.argv[1:4]
+prefix, SHORTER, STATIC = sys.argv[1:4]
 dt = io.inputs_params("in.drive")["dt"]
-prefix = os.path.join(LONGER, "drive_mono_f700")
-# the pipeline's 0.64 s drive: its last window is this run's early one
-_, a = io.read_dump(os.path.join(RUN, "drive_mono_256x256_g9.81.dump"))
+# the shorter run's last window is this run's early one
+_, a = io.read_dump(SHORTER)
 _, b = io.read_dump(prefix + ".early.dump")
 # the same columns in the same order (named after their lock-in fix); the
 # phases (lock-in columns 2 and 4) in rad, where a bead's phase near +-pi
@@ -35,9 +44,10 @@ _, b = io.read_dump(prefix + ".early.dump")
 differ = ["%s %.2g%s" % (k, np.abs(dr.wrap(u - v)).max(), " rad") if k.endswith(("[2]", "[4]"))
           and k.startswith("f_") else "%s %.2g" % (k, np.abs(u - v).max() / np.abs(u).max())
           for k, u, v in zip(a, a.values(), b.values()) if not np.array_equal(u, v)]
-print("window ending at 0.64 s, the pipeline's last window against this run's early one: %s" % (
-    "largest difference: " + ", ".join(differ) if differ else "the same numbers"))
 windows, meta = report.read_windows(prefix, dt)
+print("window ending at %g s, the shorter run's last window against this run's early one: %s" % (
+    meta["early_time"], "largest difference: " + ", ".join(differ) if differ else
+    "the same numbers"))
 grids = report.drive_grids(windows, meta, NX, lambda w: prefix + dict(report.WINDOWS)[w])
 static = scan.response_grid(STATIC, D, grids["last"]["id"])
 _, sp = io.read_dump(STATIC)
