@@ -163,23 +163,22 @@ def largest_move(g, h):
     return float(np.hypot(g["x"] - h["x"], g["y"] - h["y"]).max())
 
 
-def linear_correlation(g, lin, D, within=1e-3):
+def linear_correlation(g, lin, D, state="starting"):
     """The complex correlation of a drive window's x map g with the linear
     response lin over the interior (1: the same map up to one complex
-    factor); a BadInput unless both grids hold the same beads where the
-    drive started: the same IDs and diameters (to 1e-6) at the same
-    positions (to within WITHIN D; the packings of one size share their
-    IDs, so the IDs alone do not tell another packing or state). WITHIN inf
-    checks no positions: a state near the drive's end, where the drive
-    took its beads (the refusal then names the end state)."""
+    factor); a BadInput unless both grids hold the same beads: the same IDs
+    and diameters (to 1e-6) and, for the drive's "starting" state, the same
+    positions (to within 1e-3 D; the packings of one size share their IDs,
+    so the IDs alone do not tell another packing or state). For the "end"
+    state, a state near the drive's end, the positions are where the drive
+    took its beads and are not checked."""
     same = g["id"].shape == lin["id"].shape and (g["id"] == lin["id"]).all() and \
         np.allclose(g["diameter"], lin["diameter"], rtol=1e-6, atol=0) and \
-        largest_move(g, lin) < within * D
+        (state == "end" or largest_move(g, lin) < 1e-3 * D)
     if not same:
         raise io.BadInput("the drive's window and the linear response hold other beads or "
                           "diameters%s at the same lattice sites: not the drive's %s state" % (
-                              (" or positions", "starting") if np.isfinite(within) else
-                              ("", "end")))
+                              "" if state == "end" else " or positions", state))
     return drive.complex_correlation(complex_x(lin), complex_x(g))
 
 
@@ -200,7 +199,7 @@ def against_end(g, lin, lin_end, D, amplitude, freq):
     and diameters: any positions, where the drive took them; a surface bead
     may hop by a diameter)."""
     inner = drive.interior(np.hypot(g["ax_amp"], g["ay_amp"]))
-    return dict(corr=linear_correlation(g, lin_end, D, within=np.inf),
+    return dict(corr=linear_correlation(g, lin_end, D, "end"),
                 corr_states=drive.complex_correlation(complex_x(lin), complex_x(lin_end)),
                 moved=largest_move({k: drive.interior(lin[k]) for k in "xy"},
                                    {k: drive.interior(lin_end[k]) for k in "xy"}) / D,
