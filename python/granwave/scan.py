@@ -534,7 +534,9 @@ def figures(results, outdir):
     plt.close(fig)
 
 
-def report(scan, points, D, title=None):
+def measure(scan, points, D):
+    """Every map's measures (measures, bond_changes, with the scan's modes
+    its modal_density), one result per (damping, frequency) of points."""
     results = []
     for d, f in points:
         g = response_grid(scan.dump(d, f), D)
@@ -542,6 +544,11 @@ def report(scan, points, D, title=None):
                             bonds=bond_changes(g, f, D)))
         if scan.nmodes_of(d):
             results[-1]["modes"] = modal_density(scan.modes(map_name(d, f)), f)
+    return results
+
+
+def write_scan(scan, results, title=None):
+    """measure's results as DIR/scan.md, scan.json and the figures."""
     lines = ["# Linear frequency response of %s" % (title or scan.restart), "",
              "compute linear/response (inputs/in.response) of the static state, the left wall "
              "driven in x at 0.5 g; localisation of |a_x| as Sec. IV measures it "
@@ -549,7 +556,7 @@ def report(scan, points, D, title=None):
              "peaks); detectors at (row, column) %s of the grid." % (
                  drive.PEAK, ", ".join("%s %s" % (n, (r["row"], r["column"])) for n, r in
                                        results[0]["measures"]["detectors"].items())), ""]
-    for d in sorted({d for d, _ in points}):
+    for d in sorted({r["dscale"] for r in results}):
         lines += table(results, d) + [""]
     if any("modes" in r for r in results):
         lines += modes_table(results) + [""]
@@ -557,13 +564,31 @@ def report(scan, points, D, title=None):
         out.write("\n".join(lines))
     write_json(os.path.join(scan.outdir, "scan.json"), results)
     figures(results, scan.outdir)
-    return results
 
 
-def against(scan, results, others, D, title=None):
+def _their(rows, other, d):
+    """OTHER's rows at damping scale d, by frequency."""
+    return sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
+                  key=lambda r: r["freq"])
+
+
+def _ours(results, theirs):
+    """This scan's results at the points of theirs (_their's), by frequency."""
+    compared = {(r["dscale"], r["freq"]) for r in theirs}
+    return sorted((r for r in results if (r["dscale"], r["freq"]) in compared),
+                  key=lambda r: r["freq"])
+
+
+def _detectors(r):
+    return {n: v["amplitude"] for n, v in r["measures"]["detectors"].items()}
+
+
+def compare(scan, results, others, D):
     """This scan against the scans of rearranged packings in OTHERS (their
-    maps of the same points): DIR/against.md, .json, .png."""
-    rows, ours = [], {}
+    maps of the same points): a row per other and point (rearranged, and
+    the other's detectors) and per other and damping the detectors'
+    correlation over frequency (detector_correlation)."""
+    rows, grids = [], {}
     for other in others:
         common = [(r["dscale"], r["freq"]) for r in results
                   if os.path.exists(map_dump(other, r["dscale"], r["freq"]))]
@@ -571,64 +596,68 @@ def against(scan, results, others, D, title=None):
             raise io.BadInput("%s: no map at this scan's frequencies and dampings (scan it "
                               "with the same --freqs and --damping)" % other)
         for d, f in common:
-            if (d, f) not in ours:
-                ours[(d, f)] = response_grid(scan.dump(d, f), D)
+            if (d, f) not in grids:
+                grids[(d, f)] = response_grid(scan.dump(d, f), D)
             h = response_grid(map_dump(other, d, f), D)
             rows.append(dict(other=other, dscale=d, freq=f,
                              detectors={n: v["amplitude"] for n, v in detectors(h).items()},
-                             **rearranged(ours[(d, f)], h)))
+                             **rearranged(grids[(d, f)], h)))
+    summary = []
+    for other in others:
+        for d in sorted({r["dscale"] for r in rows if r["other"] == other}):
+            theirs = _their(rows, other, d)
+            det = detector_correlation([_detectors(r) for r in _ours(results, theirs)],
+                                       [r["detectors"] for r in theirs])
+            summary.append(dict(other=other, dscale=d, detector_correlation=det))
+    return rows, summary
+
+
+def write_against(scan, results, rows, summary, title=None):
+    """compare's rows and summary as DIR/against.md, .json and .png."""
     lines = ["# %s against rearranged packings" % (title or scan.restart), "",
              "Per frequency: the complex correlation of the x response maps over the interior "
              "beads (1: the same map) and the median over the beads of |ln(|a_x'| / |a_x|)| "
              "(a bead's typical change, as a factor e^m); per detector and damping the "
              "correlation of ln |a_x| over the frequencies.", ""]
-    summary = []
-    for other in others:
-        for d in sorted({r["dscale"] for r in rows if r["other"] == other}):
-            theirs = sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
-                            key=lambda r: r["freq"])
-            compared = {r["freq"] for r in theirs}
-            ours = sorted((r for r in results if r["dscale"] == d and r["freq"] in compared),
-                          key=lambda r: r["freq"])
-            det = detector_correlation(
-                [{n: v["amplitude"] for n, v in r["measures"]["detectors"].items()} for r in ours],
-                [r["detectors"] for r in theirs])
-            summary.append(dict(other=other, dscale=d, detector_correlation=det))
-            lines += ["### %s, damping x %g" % (other, d), "",
-                      "detectors' ln |a_x| correlated over frequency: " +
-                      ", ".join("%s %.3f" % kv for kv in det.items()), "",
-                      "| f (Hz) | map correlation | median bead change | " +
-                      " | ".join("|a_x'| / |a_x| %s" % n for n in DETECTORS) + " |",
-                      "|---" * (3 + len(DETECTORS)) + "|"]
-            for o, t in zip(ours, theirs):
-                lines.append("| %g | %.4f | %.3g | %s |" % (
-                    t["freq"], t["correlation"], t["median_log_change"], " | ".join(
-                        "%.3g" % (t["detectors"][n] / o["measures"]["detectors"][n]["amplitude"])
-                        for n in DETECTORS)))
-            lines.append("")
+    for s in summary:
+        theirs = _their(rows, s["other"], s["dscale"])
+        lines += ["### %s, damping x %g" % (s["other"], s["dscale"]), "",
+                  "detectors' ln |a_x| correlated over frequency: " +
+                  ", ".join("%s %.3f" % kv for kv in s["detector_correlation"].items()), "",
+                  "| f (Hz) | map correlation | median bead change | " +
+                  " | ".join("|a_x'| / |a_x| %s" % n for n in DETECTORS) + " |",
+                  "|---" * (3 + len(DETECTORS)) + "|"]
+        for o, t in zip(_ours(results, theirs), theirs):
+            lines.append("| %g | %.4f | %.3g | %s |" % (
+                t["freq"], t["correlation"], t["median_log_change"], " | ".join(
+                    "%.3g" % (t["detectors"][n] / _detectors(o)[n]) for n in DETECTORS)))
+        lines.append("")
     with open(os.path.join(scan.outdir, "against.md"), "w") as out:
         out.write("\n".join(lines))
     write_json(os.path.join(scan.outdir, "against.json"), dict(rows=rows, summary=summary))
+    against_figure(rows, summary, scan.outdir)
+
+
+def against_figure(rows, summary, outdir):
+    """DIR/against.png: compare's map correlation and median bead change
+    against frequency, a line per other scan and damping."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
-    for other in others:
-        for d in sorted({r["dscale"] for r in rows if r["other"] == other}):
-            rs = sorted((r for r in rows if r["other"] == other and r["dscale"] == d),
-                        key=lambda r: r["freq"])
-            label = "%s, x %g" % (os.path.basename(os.path.normpath(other)), d)
-            axes[0].semilogx([r["freq"] for r in rs], [r["correlation"] for r in rs], ".-",
-                             label=label)
-            axes[1].semilogx([r["freq"] for r in rs], [r["median_log_change"] for r in rs], ".-")
+    for s in summary:
+        rs = _their(rows, s["other"], s["dscale"])
+        label = "%s, x %g" % (os.path.basename(os.path.normpath(s["other"])), s["dscale"])
+        f = [r["freq"] for r in rs]
+        axes[0].plot(f, [r["correlation"] for r in rs], ".-", label=label)
+        axes[1].plot(f, [r["median_log_change"] for r in rs], ".-")
     axes[0].set_ylabel("map correlation")
     axes[1].set_ylabel("median |ln(a'/a)| per bead")
     for ax in axes:
-        ax.set_xlabel("f (Hz)")
+        _frequency_axis(ax, [r["freq"] for r in rows])
     axes[0].legend(fontsize=6)
-    fig.savefig(os.path.join(scan.outdir, "against.png"), dpi=110, bbox_inches="tight")
+    fig.savefig(os.path.join(outdir, "against.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
-    return rows, summary
 
 
 def numbers(text):
@@ -689,9 +718,10 @@ def main():
         scan.run(points)
     except RuntimeError as e:
         raise io.BadInput(str(e))
-    results = report(scan, points, D, a.title)
+    results = measure(scan, points, D)
+    write_scan(scan, results, a.title)
     print("scan: %s" % os.path.join(a.out, "scan.md"))
     if a.against:
-        against(scan, results, a.against, D, a.title)
+        write_against(scan, results, *compare(scan, results, a.against, D), a.title)
         print("scan: %s" % os.path.join(a.out, "against.md"))
     return 0
