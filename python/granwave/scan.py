@@ -579,8 +579,9 @@ def _ours(results, theirs):
                   key=lambda r: r["freq"])
 
 
-def _detectors(r):
-    return {n: v["amplitude"] for n, v in r["measures"]["detectors"].items()}
+def _amplitudes(dets):
+    """{detector: |a_x|} of detectors' (or a result's measures') detectors."""
+    return {n: v["amplitude"] for n, v in dets.items()}
 
 
 def compare(scan, results, others, D):
@@ -600,14 +601,14 @@ def compare(scan, results, others, D):
                 grids[(d, f)] = response_grid(scan.dump(d, f), D)
             h = response_grid(map_dump(other, d, f), D)
             rows.append(dict(other=other, dscale=d, freq=f,
-                             detectors={n: v["amplitude"] for n, v in detectors(h).items()},
+                             detectors=_amplitudes(detectors(h)),
                              **rearranged(grids[(d, f)], h)))
     summary = []
     for other in others:
         for d in sorted({r["dscale"] for r in rows if r["other"] == other}):
             theirs = _their(rows, other, d)
-            det = detector_correlation([_detectors(r) for r in _ours(results, theirs)],
-                                       [r["detectors"] for r in theirs])
+            ours = [_amplitudes(r["measures"]["detectors"]) for r in _ours(results, theirs)]
+            det = detector_correlation(ours, [r["detectors"] for r in theirs])
             summary.append(dict(other=other, dscale=d, detector_correlation=det))
     return rows, summary
 
@@ -630,7 +631,8 @@ def write_against(scan, results, rows, summary, title=None):
         for o, t in zip(_ours(results, theirs), theirs):
             lines.append("| %g | %.4f | %.3g | %s |" % (
                 t["freq"], t["correlation"], t["median_log_change"], " | ".join(
-                    "%.3g" % (t["detectors"][n] / _detectors(o)[n]) for n in DETECTORS)))
+                    "%.3g" % (t["detectors"][n] / o["measures"]["detectors"][n]["amplitude"])
+                    for n in DETECTORS)))
         lines.append("")
     with open(os.path.join(scan.outdir, "against.md"), "w") as out:
         out.write("\n".join(lines))
